@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(rulelab VERSION 0.1.0 LANGUAGES CXX C)
+
+# Configurations: Release (the default) and Sanitize (AddressSanitizer + UBSan, for CI).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Release, RelWithDebInfo, Debug or Sanitize" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+
+option(RULELAB_BUILD_TESTS "Build the unit and API tests" ON)
+option(RULELAB_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(RULELAB_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra -Wno-sign-compare)
+
+# Dependencies: Debian 12 packages (see ../shared/STACK.md for how each is found).
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+include(CTest)
+
+add_subdirectory(engine)
+add_subdirectory(api)
+add_subdirectory(cli)
+
+if(RULELAB_BUILD_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()
+if(RULELAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(bench)
+endif()
+if(RULELAB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

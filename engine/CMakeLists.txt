@@ -1,0 +1,16 @@
+# engine/: the relational core, the learner and the worlds. No HTTP, no JSON, no GL.
+add_library(rulelab_engine
+  core/result.cpp
+  logic/vocabulary.cpp
+  logic/state.cpp
+  logic/facts.cpp
+  logic/rule.cpp
+  logic/coverage.cpp
+  logic/score.cpp
+  formats/prada_text.cpp
+  formats/prada_symbols.cpp
+  formats/prada_experiences.cpp
+  formats/prada_rules.cpp
+)
+target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads)

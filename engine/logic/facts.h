@@ -1,0 +1,84 @@
+// Facts: the full interpretation of a state, with every derived symbol computed.
+//
+// A State stores primitives only; Facts is the indexed form that coverage, scoring and
+// checking query. Objects get dense local indices 0..n-1 (in increasing id order) and every
+// symbol of arity k gets a dense table of n^k entries, so a query is one multiply-add and a
+// bit test. Derived symbols are computed in the vocabulary's derivation order (DESIGN.md §1).
+// Facts keeps a pointer to the Vocabulary: REQUIRES the vocabulary to outlive it.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "engine/core/bitset.h"
+#include "engine/core/result.h"
+#include "engine/logic/state.h"
+
+namespace rulelab {
+
+class Facts {
+ public:
+  // The largest table (n^arity entries) one symbol may have; a state that needs more is
+  // rejected rather than allowed to exhaust memory.
+  static constexpr size_t kMaxTableEntries = size_t{1} << 24;
+
+  Facts() = default;
+
+  // Primitives of `state` plus every derived symbol. Fails only when a table would exceed
+  // kMaxTableEntries (too many objects for a symbol's arity).
+  static Result<Facts> Derive(const Vocabulary& vocabulary, const State& state);
+  // Primitives only; derived symbols stay all-false/undefined. For post-states, where only
+  // primitive changes are compared.
+  static Result<Facts> Primitives(const Vocabulary& vocabulary, const State& state);
+
+  const Vocabulary& vocabulary() const { return *vocabulary_; }
+  int num_objects() const { return static_cast<int>(objects_.size()); }
+  ObjectId object(int index) const { return objects_[static_cast<size_t>(index)]; }
+  const std::vector<ObjectId>& objects() const { return objects_; }
+  // The local index of an object, or -1 when it is not an object of this state.
+  int IndexOf(ObjectId o) const;
+
+  // Queries by local indices; `idx` has the symbol's arity entries, each in [0, n).
+  bool Holds(SymbolId s, const int* idx) const { return tables_[s].truth.Test(Offset(s, idx)); }
+  // nullptr when undefined.
+  const double* Value(SymbolId s, const int* idx) const {
+    const Table& t = tables_[s];
+    const size_t k = Offset(s, idx);
+    return t.defined.Test(k) ? &t.value[k] : nullptr;
+  }
+  // Queries by object ids; an atom over an object not in the state is false / undefined.
+  bool Holds(const GroundAtom& atom) const;
+  std::optional<double> Value(const GroundAtom& atom) const;
+
+  // Every true atom (predicates) and defined value (functions) of symbol `s`, in canonical
+  // order of their arguments.
+  std::vector<GroundAtom> TrueAtoms(SymbolId s) const;
+  std::vector<FunctionValue> Values(SymbolId s) const;
+
+ private:
+  struct Table {
+    int arity = 0;
+    Bitset truth;                // predicates
+    std::vector<double> value;   // functions
+    Bitset defined;              // functions
+  };
+  static Result<Facts> Build(const Vocabulary& vocabulary, const State& state, bool derive);
+  size_t Offset(SymbolId s, const int* idx) const {
+    size_t k = 0;
+    for (int i = 0; i < tables_[s].arity; ++i) k = k * objects_.size() + static_cast<size_t>(idx[i]);
+    return k;
+  }
+  bool LocalArgs(const GroundAtom& atom, int* idx) const;
+  void DeriveConjunction(SymbolId s);
+  void DeriveCount(SymbolId s);
+  void DeriveTransClosure(SymbolId s);
+  void DeriveAggregate(SymbolId s);
+  void DeriveFunctionDifference(SymbolId s);
+
+  const Vocabulary* vocabulary_ = nullptr;
+  std::vector<ObjectId> objects_;
+  std::vector<Table> tables_;  // indexed by SymbolId; actions have empty tables
+};
+
+}  // namespace rulelab
