@@ -11,6 +11,16 @@ add_library(rulelab_engine
   formats/prada_symbols.cpp
   formats/prada_experiences.cpp
   formats/prada_rules.cpp
+  formats/prada_check.cpp
+  learn/dataset.cpp
+  learn/fit.cpp
+  learn/outcomes.cpp
+  learn/rule_edit.cpp
+  learn/evaluator.cpp
+  learn/hypothesis.cpp
+  learn/operators.cpp
+  learn/search.cpp
+  learn/learner.cpp
 )
 target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads)

@@ -1,6 +1,7 @@
 // A growable bitset over 64-bit words: rule coverage over experiences, predicate tables.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -55,8 +56,10 @@ class Bitset {
     for (size_t i = 0; i < words_.size(); ++i) words_[i] &= ~o.words_[i];
     return *this;
   }
+  // Sizes may differ: bits beyond the shorter set count as 0.
   bool Intersects(const Bitset& o) const {
-    for (size_t i = 0; i < words_.size(); ++i) {
+    const size_t n = std::min(words_.size(), o.words_.size());
+    for (size_t i = 0; i < n; ++i) {
       if (words_[i] & o.words_[i]) return true;
     }
     return false;

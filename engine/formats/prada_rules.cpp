@@ -20,11 +20,11 @@ std::string_view Trim(std::string_view s) {
   return s.substr(a, b - a + 1);
 }
 
-enum class Part { kContext, kOutcome, kAction };
-
-Result<Literal> ToRuleLiteral(const Vocabulary& v, const RawLiteral& raw, Part part, const std::string& where) {
+// Maps the literal syntax to a rule literal: symbol, arity and arguments (variables or
+// objects), and the relation its operator denotes. Whether that relation is allowed where
+// the literal stands (context or outcome) is ValidateRule's business.
+Result<Literal> ToRuleLiteral(const Vocabulary& v, const RawLiteral& raw, const std::string& where) {
   RULELAB_ASSIGN_OR_RETURN(SymbolId id, ResolveSymbol(v, raw, where));
-  const Symbol& s = v.at(id);
   const std::string at = where + ":" + std::to_string(raw.column) + ": ";
   Literal l;
   l.symbol = id;
@@ -42,38 +42,23 @@ Result<Literal> ToRuleLiteral(const Vocabulary& v, const RawLiteral& raw, Part p
                           "' is neither a variable (X Y Z V W U ...) nor an object id");
     }
   }
-  if (part == Part::kAction) {
-    if (!s.is_action()) return Error::Parse(at + "'" + raw.name + "' is not an action symbol");
-    if (raw.negated || !raw.op.empty()) return Error::Parse(at + "an action is a plain atom such as grab(X)");
-    l.relation = Relation::kTrue;
-    return l;
-  }
-  if (s.is_action()) return Error::Parse(at + "action '" + raw.name + "' used as a literal");
-  if (part == Part::kOutcome && s.is_derived()) {
-    return Error::Parse(at + "outcome changes derived symbol '" + raw.name + "'; outcomes change only primitives");
-  }
-  if (s.is_predicate()) {
-    if (!raw.op.empty()) return Error::Parse(at + "'" + raw.name + "' is a predicate and takes no '" + raw.op + "'");
+  const std::string& op = raw.op;
+  if (op.empty()) {
     l.relation = raw.negated ? Relation::kFalse : Relation::kTrue;
     return l;
   }
-  const std::string& op = raw.op;
-  if (op.empty()) return Error::Parse(at + "function '" + raw.name + "' needs a comparison or a value");
-  if (op != "=?" && op != "+=") l.value = *ParseNumber(raw.value);
-  if (op == "+=") l.value = *ParseNumber(raw.value);
-  if (part == Part::kContext) {
-    if (op == "=") l.relation = Relation::kEqual;
-    else if (op == "<") l.relation = Relation::kLess;
-    else if (op == "<=") l.relation = Relation::kLessEqual;
-    else if (op == ">") l.relation = Relation::kGreater;
-    else if (op == ">=") l.relation = Relation::kGreaterEqual;
-    else if (op == "=?") l.relation = Relation::kAnyValue;
-    else return Error::Parse(at + "'" + op + "' is an outcome change, not a context comparison");
-  } else {
-    if (op == "=") l.relation = Relation::kEqual;
-    else if (op == "+=") l.relation = Relation::kIncrement;
-    else return Error::Parse(at + "an outcome sets a function with '=' or changes it with '+=', not '" + op + "'");
+  if (op == "=?") {
+    l.relation = Relation::kAnyValue;
+    return l;
   }
+  l.value = *ParseNumber(raw.value);  // ParseLiterals has checked the number
+  if (op == "=") l.relation = Relation::kEqual;
+  else if (op == "<") l.relation = Relation::kLess;
+  else if (op == "<=") l.relation = Relation::kLessEqual;
+  else if (op == ">") l.relation = Relation::kGreater;
+  else if (op == ">=") l.relation = Relation::kGreaterEqual;
+  else if (op == "+=") l.relation = Relation::kIncrement;
+  else return Error::Parse(at + "unknown operator '" + op + "'");
   return l;
 }
 
@@ -87,36 +72,6 @@ struct RuleText {
   double no_change = 0;     // default rule
   bool has_no_change = false;
 };
-
-Status ValidateRule(const Vocabulary& v, const RuleText& rt, const std::string& where) {
-  const Rule& r = rt.rule;
-  std::vector<bool> bound(kMaxVariables, false);
-  auto bind = [&](const Literal& l) {
-    for (int i = 0; i < l.arity; ++i) {
-      if (l.args[static_cast<size_t>(i)].is_var()) bound[static_cast<size_t>(l.args[static_cast<size_t>(i)].var())] = true;
-    }
-  };
-  bind(r.action);
-  for (const auto& l : r.context) bind(l);
-  double sum = r.noise_probability;
-  for (const auto& o : r.outcomes) {
-    sum += o.probability;
-    for (const auto& l : o.changes) {
-      for (int i = 0; i < l.arity; ++i) {
-        const Term t = l.args[static_cast<size_t>(i)];
-        if (t.is_var() && !bound[static_cast<size_t>(t.var())]) {
-          return Error::Parse(where + ": outcome variable " + VariableName(t.var()) + " in '" + ToString(v, l) +
-                              "' is bound by neither the action nor the context");
-        }
-      }
-    }
-  }
-  if (std::fabs(sum - 1.0) > kProbabilitySumTolerance) {
-    return Error::Parse(where + ": outcome probabilities sum to " + FormatNumber(sum) + ", not 1");
-  }
-  if (r.NumVariables() > kMaxVariables) return Error::Parse(where + ": too many variables");
-  return Status::Ok();
-}
 
 }  // namespace
 
@@ -173,14 +128,14 @@ Result<RuleSet> ParseRules(const Vocabulary& v, std::string_view text, const std
         }
         RULELAB_ASSIGN_OR_RETURN(auto raws, ParseLiterals(line, where, column));
         if (raws.size() != 1) return Error::Parse(where + ": expected one action literal");
-        RULELAB_ASSIGN_OR_RETURN(rt.rule.action, ToRuleLiteral(v, raws[0], Part::kAction, where));
+        RULELAB_ASSIGN_OR_RETURN(rt.rule.action, ToRuleLiteral(v, raws[0], where));
         break;
       }
       case Section::kContext: {
         if (line == "--") break;
         RULELAB_ASSIGN_OR_RETURN(auto raws, ParseLiterals(line, where, column));
         for (const RawLiteral& raw : raws) {
-          RULELAB_ASSIGN_OR_RETURN(Literal l, ToRuleLiteral(v, raw, Part::kContext, where));
+          RULELAB_ASSIGN_OR_RETURN(Literal l, ToRuleLiteral(v, raw, where));
           rules.back().rule.context.push_back(l);
         }
         if (rules.back().is_default && !rules.back().rule.context.empty()) {
@@ -214,7 +169,7 @@ Result<RuleSet> ParseRules(const Vocabulary& v, std::string_view text, const std
             const int rest_column = static_cast<int>(rest.data() - lines[li].data()) + 1;
             RULELAB_ASSIGN_OR_RETURN(auto raws, ParseLiterals(rest, where, rest_column));
             for (const RawLiteral& raw : raws) {
-              RULELAB_ASSIGN_OR_RETURN(Literal l, ToRuleLiteral(v, raw, Part::kOutcome, where));
+              RULELAB_ASSIGN_OR_RETURN(Literal l, ToRuleLiteral(v, raw, where));
               o.changes.push_back(l);
             }
           }
@@ -236,7 +191,9 @@ Result<RuleSet> ParseRules(const Vocabulary& v, std::string_view text, const std
       out.default_noise_probability = rt.rule.noise_probability;
       continue;
     }
-    RULELAB_RETURN_IF_ERROR(ValidateRule(v, rt, where));
+    if (Status ok = ValidateRule(v, rt.rule, kProbabilitySumTolerance); !ok) {
+      return Error::Parse(where + ": " + ok.error().message());
+    }
     Canonicalize(rt.rule);
     out.rules.push_back(std::move(rt.rule));
   }

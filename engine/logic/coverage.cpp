@@ -169,9 +169,9 @@ int ContextMatcher::CountDeicticBindings(const Facts& pre, const GroundAtom& act
   return Search(pre, 1, b, nullptr, 0, limit, is_action_object);
 }
 
-bool ContextMatcher::Covers(const Facts& pre, const GroundAtom& action, Binding* binding) const {
+ContextMatcher::Match ContextMatcher::Classify(const Facts& pre, const GroundAtom& action, Binding* binding) const {
   Binding b;
-  if (!BindAction(pre, action, b) || !StepHolds(pre, steps_[0], b)) return false;
+  if (!BindAction(pre, action, b) || !StepHolds(pre, steps_[0], b)) return Match::kNone;
   if (steps_.size() > 1) {
     std::vector<bool> is_action_object(static_cast<size_t>(pre.num_objects()), false);
     for (int i = 0; i < action.arity; ++i) {
@@ -179,14 +179,20 @@ bool ContextMatcher::Covers(const Facts& pre, const GroundAtom& action, Binding*
       if (local >= 0) is_action_object[static_cast<size_t>(local)] = true;
     }
     Binding unique;
-    if (Search(pre, 1, b, &unique, 0, 2, is_action_object) != 1) return false;
+    const int n = Search(pre, 1, b, &unique, 0, 2, is_action_object);
+    if (n == 0) return Match::kNone;
+    if (n > 1) return Match::kAmbiguous;
     b = unique;
   }
   for (const Literal& c : comparisons_) {
-    if (!ComparisonHolds(pre, c, b)) return false;
+    if (!ComparisonHolds(pre, c, b)) return Match::kComparisonFails;
   }
   if (binding) *binding = b;
-  return true;
+  return Match::kCovers;
+}
+
+bool ContextMatcher::Covers(const Facts& pre, const GroundAtom& action, Binding* binding) const {
+  return Classify(pre, action, binding) == Match::kCovers;
 }
 
 bool Explains(const Outcome& outcome, const Binding& b, const Facts& pre, const Facts& post,

@@ -36,6 +36,16 @@ class ContextMatcher {
   // True when the rule covers (pre, action); then *binding holds every variable's object.
   bool Covers(const Facts& pre, const GroundAtom& action, Binding* binding) const;
 
+  enum class Match : uint8_t {
+    kNone,            // the action does not unify, or no binding satisfies the predicates
+    kAmbiguous,       // two or more bindings satisfy the predicate literals
+    kComparisonFails, // one binding, but a function comparison fails for it
+    kCovers,          // one binding, every comparison holds
+  };
+  // Covers() with the reason when it does not. A rule made from this one by adding literals
+  // can only cover experiences where this one's match is not kNone.
+  Match Classify(const Facts& pre, const GroundAtom& action, Binding* binding) const;
+
   // The number of joint bindings of the deictic references under the predicate literals,
   // counted up to `limit` (diagnostics and tests); -1 when the action does not unify or a
   // literal over action arguments alone fails.

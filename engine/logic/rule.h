@@ -93,10 +93,27 @@ struct RuleSet {
   bool operator==(const RuleSet&) const = default;
 };
 
+// Checks that a rule means something: its action is an action symbol; context literals are
+// predicates (true/false) or function comparisons; outcomes change only primitives, with
+// true/false, "=" or "+="; every outcome variable is bound by the action or the context;
+// probabilities lie in [0, 1] and sum to 1 within `tolerance`; arities match.
+Status ValidateRule(const Vocabulary& v, const Rule& rule, double tolerance = 1e-6);
+
 // Sorts a context (positive predicates, then function literals, then negated predicates,
 // each by symbol and arguments, as libPRADA writes them) and an outcome's changes (positive
 // before negative), removing duplicates, so that equal rules compare and print equally.
 void Canonicalize(Rule& rule);
+void CanonicalizeLiterals(std::vector<Literal>& literals);  // the same for one literal list
+bool CanonicalLess(const Literal& a, const Literal& b);      // the order Canonicalize uses
+
+// A rule as the thesis writes it: the action and context on one line, then one line per
+// outcome with its probability, the noise outcome last:
+//   grab(X) : on(X Y) clear(X)
+//     0.79  inhand(X) -on(X Y) -upright(X)
+//     0.21  <noise>
+std::string FormatRule(const Vocabulary& v, const Rule& rule);
+// The rule set, rules separated by blank lines, the default rule last.
+std::string FormatRuleSet(const Vocabulary& v, const RuleSet& rules);
 
 // The thesis's notation, e.g. "grab(X)  on(X Y) clear(X)\n  0.79 inhand(X) -on(X Y)\n ...".
 std::string ToString(const Vocabulary& v, const Term& t);

@@ -10,7 +10,8 @@ Result<PreparedExperience> Prepare(const Vocabulary& vocabulary, Experience expe
   PreparedExperience p;
   p.action = experience.action;
   p.weight = experience.weight;
-  p.num_changes = Difference(experience.pre, experience.post).size();
+  p.change = Difference(experience.pre, experience.post);
+  p.num_changes = p.change.size();
   RULELAB_ASSIGN_OR_RETURN(p.pre, Facts::Derive(vocabulary, experience.pre));
   RULELAB_ASSIGN_OR_RETURN(p.post, Facts::Primitives(vocabulary, experience.post));
   return p;

@@ -39,6 +39,7 @@ struct PreparedExperience {
   GroundAtom action;
   Facts pre;
   Facts post;
+  StateChange change;  // the primitive changes, from which outcomes are proposed
   size_t num_changes = 0;
   double weight = 1.0;
   bool changed() const { return num_changes > 0; }

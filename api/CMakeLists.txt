@@ -1,0 +1,3 @@
+# api/: the OpenAPI contract and all JSON mapping of rulelab's value types.
+add_library(rulelab_api json_mapping.cpp)
+target_link_libraries(rulelab_api PUBLIC rulelab_engine nlohmann_json::nlohmann_json)

@@ -1,0 +1,12 @@
+// The rulelab subcommands; each Add*Command registers one on the application.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rulelab::cli {
+
+void AddScoreCommand(CLI::App& app);
+void AddCheckCommand(CLI::App& app);
+void AddLearnCommand(CLI::App& app);
+
+}  // namespace rulelab::cli

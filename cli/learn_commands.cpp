@@ -1,0 +1,84 @@
+// rulelab learn, rulelab evaluate: learning rules from experiences and judging them on new ones.
+#include <cstdio>
+#include <memory>
+
+#include "api/json_mapping.h"
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "engine/learn/learner.h"
+
+namespace rulelab::cli {
+
+namespace {
+
+api::Json StatisticsJson(const learn::LearnStatistics& s) {
+  api::Json ops = api::Json::array();
+  for (const auto& o : s.search.operators) {
+    ops.push_back({{"name", o.name},
+                   {"weight", o.weight},
+                   {"applied", o.applied},
+                   {"candidates", o.candidates},
+                   {"accepted", o.accepted},
+                   {"seconds", o.seconds}});
+  }
+  const auto& p = s.phases;
+  return {{"steps", s.search.steps},
+          {"accepted_steps", s.search.accepted},
+          {"hit_step_cap", s.search.hit_step_cap},
+          {"operators", ops},
+          {"phases",
+           {{"coverage_seconds", p.coverage_seconds},
+            {"outcome_seconds", p.outcome_seconds},
+            {"fitting_seconds", p.fitting_seconds},
+            {"rules_evaluated", p.rules_evaluated},
+            {"cache_hits", p.cache_hits},
+            {"coverage_tests", p.coverage_tests}}}};
+}
+
+}  // namespace
+
+void AddLearnCommand(CLI::App& app) {
+  struct Options {
+    std::string symbols, data, out;
+    learn::LearnerParameters params;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("learn", "learn a rule set from experiences (Pasula et al. 2007)");
+  cmd->add_option("--symbols", opt->symbols, "libPRADA symbols file")->required();
+  cmd->add_option("--data", opt->data, "libPRADA experience file (SASAS)")->required();
+  auto& p = opt->params;
+  cmd->add_option("--alpha", p.score.alpha, "penalty per rule literal")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--p-min", p.score.p_min, "noise likelihood of a rule")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--p-min-default", p.score.p_min_default, "noise likelihood of the default rule")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", p.seed, "seed of the search")->capture_default_str();
+  cmd->add_option("--max-steps", p.search.max_steps, "cap on search steps")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--out", opt->out, "write the rules to this file (libPRADA format)");
+  cmd->add_flag("--json", opt->json, "print one JSON object");
+  cmd->callback([opt]() {
+    const Vocabulary v = LoadSymbols(opt->symbols);
+    const prada::ExperienceFile data = LoadExperiences(v, opt->data);
+    learn::Learner learner(v, opt->params);
+    OrExit(learner.Fit(data.experiences));
+    const RuleSet rules = learner.rules();
+    if (!opt->out.empty()) WriteTextFile(opt->out, prada::WriteRules(v, rules));
+    const double seconds = learner.statistics().seconds;
+    if (opt->json) {
+      api::Json out = {{"score", api::Number(learner.score())},
+                       {"seconds", seconds},
+                       {"experiences", data.experiences.size()},
+                       {"rules", api::ToJson(v, rules)},
+                       {"statistics", StatisticsJson(learner.statistics())}};
+      std::printf("%s\n", out.dump().c_str());
+      return;
+    }
+    std::printf("%s\n", FormatRuleSet(v, rules).c_str());
+    std::printf("score %s  (%zu rules + default, %zu experiences, %.3f ms, %d search steps)\n",
+                FormatNumber(learner.score()).c_str(), rules.rules.size(), data.experiences.size(), seconds * 1e3,
+                learner.statistics().search.steps);
+  });
+}
+
+}  // namespace rulelab::cli

@@ -1,0 +1,492 @@
+#include "engine/learn/operators.h"
+
+#include <algorithm>
+#include <set>
+
+#include "engine/learn/rule_edit.h"
+
+namespace rulelab::learn {
+
+Hypothesis Candidate::Apply(const Hypothesis& h) const {
+  Hypothesis base = drop >= 0 ? h.Without(static_cast<size_t>(drop)) : h;
+  return add.empty() ? base : base.Integrate(add);
+}
+
+namespace {
+
+constexpr double kImprovement = 1e-9;
+
+bool IsAggregate(SymbolKind k) {
+  return k == SymbolKind::kCount || k == SymbolKind::kSum || k == SymbolKind::kAvg || k == SymbolKind::kMax;
+}
+
+// How a literal over a rule's existing variables splits the rule's covered experiences.
+// `exact` says whether these counts decide the specialised rule's coverage: they do unless
+// some matched experience has several bindings (which the literal might make unique).
+struct Split {
+  size_t holds = 0;
+  size_t fails = 0;
+  bool exact = false;
+};
+
+bool LiteralHolds(const PreparedExperience& e, const Literal& l, const Binding& b) {
+  if (l.is_function_literal()) return ComparisonHolds(e.pre, l, b);
+  int idx[kMaxArity];
+  const bool holds = ResolveArgs(e.pre, l, b, idx) && e.pre.Holds(l.symbol, idx);
+  return holds == (l.relation == Relation::kTrue);
+}
+
+Split SplitCovered(const Dataset& data, const RuleEvaluation& r, const Literal& l) {
+  Split s;
+  s.exact = r.ambiguous == 0;
+  for (const auto& c : r.covered) {
+    (LiteralHolds(data.at(c.index), l, c.binding) ? s.holds : s.fails) += 1;
+  }
+  return s;
+}
+
+// A specialisation that provably covers the same experiences or none is not worth evaluating.
+bool Pointless(const Split& s) { return s.exact && (s.holds == 0 || s.fails == 0); }
+
+Literal Negated(Literal l) {
+  l.relation = l.relation == Relation::kTrue ? Relation::kFalse : Relation::kTrue;
+  return l;
+}
+
+// Whether the context already says something about this function atom.
+bool ContextConstrains(const Rule& r, SymbolId f, const std::vector<int>& vars) {
+  const Literal probe = PredicateLiteral(f, vars, true);
+  for (const Literal& c : r.context) {
+    if (c.symbol == f && c.args == probe.args) return true;
+  }
+  return false;
+}
+
+std::vector<SymbolId> StateSymbols(const Vocabulary& v, bool functions) {
+  std::vector<SymbolId> out;
+  for (size_t s = 0; s < v.size(); ++s) {
+    const Symbol& sym = v.at(static_cast<SymbolId>(s));
+    if (sym.is_action() || sym.is_function() != functions) continue;
+    out.push_back(static_cast<SymbolId>(s));
+  }
+  return out;
+}
+
+// ---- ExplainExperiences ---------------------------------------------------------------------
+
+std::vector<Literal> ContextOver(const Facts& pre, const std::vector<int>& local_of_var, const std::vector<int>& vars,
+                                 bool negations) {
+  const Vocabulary& v = pre.vocabulary();
+  std::vector<Literal> context;
+  int idx[kMaxArity];
+  for (size_t s = 0; s < v.size(); ++s) {
+    const Symbol& sym = v.at(static_cast<SymbolId>(s));
+    if (sym.is_action() || IsAggregate(sym.kind)) continue;
+    ForEachVariableTuple(vars, sym.arity, [&](const std::vector<int>& tuple) {
+      for (size_t i = 0; i < tuple.size(); ++i) idx[i] = local_of_var[static_cast<size_t>(tuple[i])];
+      if (sym.is_function()) {
+        if (const double* value = pre.Value(static_cast<SymbolId>(s), idx)) {
+          context.push_back(Comparison(static_cast<SymbolId>(s), tuple, Relation::kEqual, *value));
+        }
+      } else {
+        const bool holds = pre.Holds(static_cast<SymbolId>(s), idx);
+        if (holds || negations) context.push_back(PredicateLiteral(static_cast<SymbolId>(s), tuple, holds));
+      }
+    });
+  }
+  return context;
+}
+
+class ExplainExperiences : public SearchOperator {
+ public:
+  const char* name() const override { return "ExplainExperiences"; }
+
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    std::set<std::string> proposed;
+    for (uint32_t i : h.Unexplained(ctx.data)) {
+      Rule rule = MostSpecificRule(ctx.data, i, ctx.parameters);
+      Normalize(rule);
+      if (!proposed.insert(ContextKey(rule)).second) continue;
+      EvaluationPtr ev = ctx.evaluator.Evaluate(rule);
+      if (!ev || !ev->coverage.Test(i)) continue;
+      if (ctx.parameters.explain_trim) ev = Trim(ctx, h, ev, i);
+      out.push_back({{ev}, -1});
+    }
+  }
+
+ private:
+  // Pasula's step 4: drop context literals one at a time while the score of the rule set
+  // with this rule integrated rises, keeping the explained experience covered. Negated
+  // literals are tried first (they are the most numerous and the least informative).
+  static EvaluationPtr Trim(SearchContext& ctx, const Hypothesis& h, EvaluationPtr ev, uint32_t keep) {
+    double score = h.Integrate({ev}).Score(ctx.data, ctx.score);
+    bool improved = true;
+    while (improved) {
+      improved = false;
+      for (size_t j = ev->rule.context.size(); j-- > 0;) {
+        if (j >= ev->rule.context.size()) continue;
+        EvaluationPtr cand = ctx.evaluator.Evaluate(WithoutLiteral(ev->rule, j));
+        if (!cand || !cand->coverage.Test(keep)) continue;
+        const double s = h.Integrate({cand}).Score(ctx.data, ctx.score);
+        if (s > score + kImprovement) {
+          ev = cand;
+          score = s;
+          improved = true;
+        }
+      }
+    }
+    return ev;
+  }
+};
+
+// ---- generalisation -------------------------------------------------------------------------
+
+class DropContextLiterals : public SearchOperator {
+ public:
+  const char* name() const override { return "DropContextLiterals"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      for (size_t j = 0; j < r->rule.context.size(); ++j) {
+        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithoutLiteral(r->rule, j))) out.push_back({{ev}, -1});
+      }
+    }
+  }
+};
+
+class DropReferences : public SearchOperator {
+ public:
+  const char* name() const override { return "DropReferences"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      for (int var : r->rule.DeicticReferences()) {
+        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithoutVariable(r->rule, var))) out.push_back({{ev}, -1});
+      }
+    }
+  }
+};
+
+class DropRules : public SearchOperator {
+ public:
+  const char* name() const override { return "DropRules"; }
+  void Propose(SearchContext&, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (size_t i = 0; i < h.size(); ++i) out.push_back({{}, static_cast<int>(i)});
+  }
+};
+
+// ---- specialisation by predicate literals ---------------------------------------------------
+
+// Calls f(literal) for every positive predicate literal over the rule's variables that the
+// context does not already mention (either sign).
+template <class F>
+void ForEachAbsentPredicate(const Vocabulary& v, const Rule& rule, F&& f) {
+  const std::vector<int> vars = RuleVariables(rule);
+  for (SymbolId s : StateSymbols(v, false)) {
+    ForEachVariableTuple(vars, v.at(s).arity, [&](const std::vector<int>& tuple) {
+      const Literal l = PredicateLiteral(s, tuple, true);
+      if (ContextHas(rule, l) || ContextHas(rule, Negated(l))) return;
+      f(l);
+    });
+  }
+}
+
+class SplitOnLiterals : public SearchOperator {
+ public:
+  const char* name() const override { return "SplitOnLiterals"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      ForEachAbsentPredicate(ctx.data.vocabulary(), r->rule, [&](const Literal& l) {
+        if (Pointless(SplitCovered(ctx.data, *r, l))) return;
+        EvaluationPtr yes = ctx.evaluator.Evaluate(WithLiteral(r->rule, l), &r->matched);
+        EvaluationPtr no = ctx.evaluator.Evaluate(WithLiteral(r->rule, Negated(l)), &r->matched);
+        if (yes && no) out.push_back({{yes, no}, -1});
+      });
+    }
+  }
+};
+
+class AddLiterals : public SearchOperator {
+ public:
+  const char* name() const override { return "AddLiterals"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      ForEachAbsentPredicate(ctx.data.vocabulary(), r->rule, [&](const Literal& pos) {
+        for (const Literal& l : {pos, Negated(pos)}) {
+          if (Pointless(SplitCovered(ctx.data, *r, l))) continue;
+          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, l), &r->matched)) out.push_back({{ev}, -1});
+        }
+      });
+    }
+  }
+};
+
+class AddReferences : public SearchOperator {
+ public:
+  const char* name() const override { return "AddReferences"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    const Vocabulary& v = ctx.data.vocabulary();
+    for (const EvaluationPtr& r : h.rules()) {
+      const int fresh = FreshVariable(r->rule);
+      if (fresh < 0) continue;
+      std::vector<int> vars = RuleVariables(r->rule);
+      vars.push_back(fresh);
+      for (SymbolId s : StateSymbols(v, false)) {
+        if (v.at(s).arity == 0) continue;
+        ForEachVariableTuple(vars, v.at(s).arity, [&](const std::vector<int>& tuple) {
+          if (std::find(tuple.begin(), tuple.end(), fresh) == tuple.end()) return;
+          // A reference may also be described by a negated literal: "the one object that is
+          // not upright" (libPRADA forbids these; under unique binding they are well defined).
+          for (bool positive : {true, false}) {
+            const Literal l = PredicateLiteral(s, tuple, positive);
+            if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, l), &r->matched)) {
+              out.push_back({{ev}, -1});
+            }
+          }
+        });
+      }
+    }
+  }
+};
+
+// ---- function comparisons -------------------------------------------------------------------
+
+// Calls f(symbol, tuple) for every function atom over the rule's variables.
+template <class F>
+void ForEachFunctionAtom(const Vocabulary& v, const Rule& rule, F&& f) {
+  const std::vector<int> vars = RuleVariables(rule);
+  for (SymbolId s : StateSymbols(v, true)) {
+    ForEachVariableTuple(vars, v.at(s).arity, [&](const std::vector<int>& tuple) { f(s, tuple); });
+  }
+}
+
+std::vector<int> LiteralVars(const Literal& l) {
+  std::vector<int> vars;
+  for (int i = 0; i < l.arity; ++i) vars.push_back(l.args[static_cast<size_t>(i)].var());
+  return vars;
+}
+
+bool AllVariables(const Literal& l) {
+  for (int i = 0; i < l.arity; ++i) {
+    if (!l.args[static_cast<size_t>(i)].is_var()) return false;
+  }
+  return true;
+}
+
+class GeneralizeEquality : public SearchOperator {
+ public:
+  const char* name() const override { return "GeneralizeEquality"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      for (size_t j = 0; j < r->rule.context.size(); ++j) {
+        const Literal& l = r->rule.context[j];
+        if (l.relation != Relation::kEqual) continue;
+        for (Relation rel : {Relation::kLessEqual, Relation::kGreaterEqual}) {
+          Literal g = l;
+          g.relation = rel;
+          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithReplacedLiteral(r->rule, j, g))) out.push_back({{ev}, -1});
+        }
+      }
+    }
+  }
+};
+
+class SplitOnEqualities : public SearchOperator {
+ public:
+  const char* name() const override { return "SplitOnEqualities"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      ForEachFunctionAtom(ctx.data.vocabulary(), r->rule, [&](SymbolId f, const std::vector<int>& vars) {
+        if (ContextConstrains(r->rule, f, vars)) return;
+        Candidate c;
+        for (double value : ctx.data.SeenValues(f)) {
+          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, Comparison(f, vars, Relation::kEqual, value)),
+                                                        &r->matched)) {
+            c.add.push_back(ev);
+          }
+        }
+        if (c.add.size() >= 2) out.push_back(std::move(c));
+      });
+    }
+  }
+};
+
+class SplitOnInequalities : public SearchOperator {
+ public:
+  const char* name() const override { return "SplitOnInequalities"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      ForEachFunctionAtom(ctx.data.vocabulary(), r->rule, [&](SymbolId f, const std::vector<int>& vars) {
+        if (ContextConstrains(r->rule, f, vars)) return;
+        const auto& values = ctx.data.SeenValues(f);
+        for (size_t k = 0; k + 1 < values.size(); ++k) {
+          const Literal le = Comparison(f, vars, Relation::kLessEqual, values[k]);
+          if (Pointless(SplitCovered(ctx.data, *r, le))) continue;
+          EvaluationPtr low = ctx.evaluator.Evaluate(WithLiteral(r->rule, le), &r->matched);
+          EvaluationPtr high =
+              ctx.evaluator.Evaluate(WithLiteral(r->rule, Comparison(f, vars, Relation::kGreater, values[k])), &r->matched);
+          if (low && high) out.push_back({{low, high}, -1});
+        }
+      });
+    }
+  }
+};
+
+class ChangeRange : public SearchOperator {
+ public:
+  const char* name() const override { return "ChangeRange"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      for (size_t j = 0; j < r->rule.context.size(); ++j) {
+        const Literal& l = r->rule.context[j];
+        if (!IsComparison(l.relation) || l.relation == Relation::kAnyValue) continue;
+        for (double value : ctx.data.SeenValues(l.symbol)) {
+          if (value == l.value) continue;
+          Literal changed = l;
+          changed.value = value;
+          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithReplacedLiteral(r->rule, j, changed))) {
+            out.push_back({{ev}, -1});
+          }
+        }
+      }
+    }
+  }
+};
+
+class MakeInterval : public SearchOperator {
+ public:
+  const char* name() const override { return "MakeInterval"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      for (const Literal& l : r->rule.context) {
+        const bool upper = l.relation == Relation::kLessEqual || l.relation == Relation::kLess;
+        const bool lower = l.relation == Relation::kGreaterEqual || l.relation == Relation::kGreater;
+        if (!upper && !lower) continue;
+        const std::vector<int> vars = LiteralVars(l);
+        // Only one interval per atom: skip when the other bound is there already.
+        bool bounded = false;
+        for (const Literal& c : r->rule.context) {
+          if (&c != &l && c.symbol == l.symbol && c.args == l.args && IsComparison(c.relation)) bounded = true;
+        }
+        if (bounded) continue;
+        for (double value : ctx.data.SeenValues(l.symbol)) {
+          if (upper ? value >= l.value : value <= l.value) continue;
+          const Literal bound = Comparison(l.symbol, vars, upper ? Relation::kGreaterEqual : Relation::kLessEqual, value);
+          if (Pointless(SplitCovered(ctx.data, *r, bound))) continue;
+          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, bound), &r->matched)) {
+            out.push_back({{ev}, -1});
+          }
+        }
+      }
+    }
+  }
+};
+
+class AbstractEquality : public SearchOperator {
+ public:
+  const char* name() const override { return "AbstractEquality"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (const EvaluationPtr& r : h.rules()) {
+      for (size_t j = 0; j < r->rule.context.size(); ++j) {
+        const Literal& l = r->rule.context[j];
+        if (l.relation != Relation::kEqual || !AllVariables(l)) continue;
+        const Literal any = Comparison(l.symbol, LiteralVars(l), Relation::kAnyValue, 0);
+        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithReplacedLiteral(r->rule, j, any))) out.push_back({{ev}, -1});
+      }
+    }
+  }
+};
+
+class AddAbstractEquality : public SearchOperator {
+ public:
+  const char* name() const override { return "AddAbstractEquality"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    const Vocabulary& v = ctx.data.vocabulary();
+    for (const EvaluationPtr& r : h.rules()) {
+      ForEachFunctionAtom(v, r->rule, [&](SymbolId f, const std::vector<int>& vars) {
+        if (!v.at(f).is_primitive() || ContextConstrains(r->rule, f, vars)) return;
+        // Only worth it when some covered experience changes this atom.
+        const Literal any = Comparison(f, vars, Relation::kAnyValue, 0);
+        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, any), &r->matched)) out.push_back({{ev}, -1});
+      });
+    }
+  }
+};
+
+}  // namespace
+
+Rule MostSpecificRule(const Dataset& data, size_t index, const OperatorParameters& p) {
+  const PreparedExperience& e = data.at(index);
+  const Facts& pre = e.pre;
+  std::vector<int> var_of(static_cast<size_t>(pre.num_objects()), -1);
+  std::vector<int> local_of_var;
+  Rule rule;
+  rule.action.symbol = e.action.symbol;
+  rule.action.arity = e.action.arity;
+  rule.action.relation = Relation::kTrue;
+  for (int i = 0; i < e.action.arity; ++i) {
+    const int local = pre.IndexOf(e.action.args[static_cast<size_t>(i)]);
+    if (var_of[static_cast<size_t>(local)] < 0) {
+      var_of[static_cast<size_t>(local)] = static_cast<int>(local_of_var.size());
+      local_of_var.push_back(local);
+    }
+    rule.action.args[static_cast<size_t>(i)] = Term::Var(var_of[static_cast<size_t>(local)]);
+  }
+  const size_t num_action_vars = local_of_var.size();
+  // Changed objects, in the order the change lists them, as deictic references.
+  std::vector<int> changed;
+  auto note = [&](const GroundAtom& a) {
+    for (int i = 0; i < a.arity; ++i) {
+      const int local = pre.IndexOf(a.args[static_cast<size_t>(i)]);
+      if (local >= 0 && var_of[static_cast<size_t>(local)] < 0 &&
+          std::find(changed.begin(), changed.end(), local) == changed.end()) {
+        changed.push_back(local);
+      }
+    }
+  };
+  for (const auto& a : e.change.deleted) note(a);
+  for (const auto& a : e.change.added) note(a);
+  for (const auto& vc : e.change.values) note(vc.atom);
+  if (static_cast<int>(changed.size()) > p.max_explain_references) changed.clear();
+  for (int local : changed) {
+    if (static_cast<int>(local_of_var.size()) >= kMaxVariables) break;
+    var_of[static_cast<size_t>(local)] = static_cast<int>(local_of_var.size());
+    local_of_var.push_back(local);
+  }
+  // Drop references from the last until the context describes every one uniquely.
+  while (true) {
+    std::vector<int> vars(local_of_var.size());
+    for (size_t v = 0; v < vars.size(); ++v) vars[v] = static_cast<int>(v);
+    rule.context = ContextOver(pre, local_of_var, vars, p.explain_negations);
+    if (ContextMatcher(rule).Covers(pre, e.action, nullptr) || local_of_var.size() == num_action_vars) break;
+    local_of_var.pop_back();
+  }
+  Canonicalize(rule);
+  return rule;
+}
+
+std::vector<std::unique_ptr<SearchOperator>> MakeAllOperators() {
+  std::vector<std::unique_ptr<SearchOperator>> ops;
+  ops.push_back(std::make_unique<ExplainExperiences>());
+  ops.push_back(std::make_unique<DropContextLiterals>());
+  ops.push_back(std::make_unique<DropReferences>());
+  ops.push_back(std::make_unique<DropRules>());
+  ops.push_back(std::make_unique<SplitOnLiterals>());
+  ops.push_back(std::make_unique<AddLiterals>());
+  ops.push_back(std::make_unique<AddReferences>());
+  ops.push_back(std::make_unique<GeneralizeEquality>());
+  ops.push_back(std::make_unique<SplitOnEqualities>());
+  ops.push_back(std::make_unique<SplitOnInequalities>());
+  ops.push_back(std::make_unique<ChangeRange>());
+  ops.push_back(std::make_unique<MakeInterval>());
+  ops.push_back(std::make_unique<AbstractEquality>());
+  ops.push_back(std::make_unique<AddAbstractEquality>());
+  return ops;
+}
+
+std::unique_ptr<SearchOperator> MakeOperator(const std::string& name) {
+  for (auto& op : MakeAllOperators()) {
+    if (name == op->name()) return std::move(op);
+  }
+  return nullptr;
+}
+
+}  // namespace rulelab::learn

@@ -1,0 +1,59 @@
+// Small edits on rules that the search operators share: adding and dropping context
+// literals, fresh variables, and a normal form so that equal rules built in different ways
+// are recognised as one (and share one cache entry).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/logic/rule.h"
+
+namespace rulelab::learn {
+
+// Action variables become 0..k-1 in order of the action's arguments; deictic references are
+// numbered k, k+1, ... in order of first appearance in the context sorted with all
+// references alike, and the context is put in canonical order. Outcomes are dropped: they
+// are always re-learned for a changed context.
+void Normalize(Rule& rule);
+
+// A key identifying a normalised rule's action and context (not its outcomes).
+std::string ContextKey(const Rule& rule);
+
+// The variables of a rule: action variables, then deictic references, ascending each.
+std::vector<int> RuleVariables(const Rule& rule);
+std::vector<int> ActionVariables(const Rule& rule);
+// The smallest variable not used by the rule's action or context.
+int FreshVariable(const Rule& rule);
+
+bool ContextHas(const Rule& rule, const Literal& l);
+// Whether `l` contradicts the context: its complement is there (p vs -p), or it compares the
+// same function atom with an incompatible equality.
+bool ContradictsContext(const Rule& rule, const Literal& l);
+
+// Normalised copies.
+Rule WithLiteral(const Rule& rule, const Literal& l);
+Rule WithoutLiteral(const Rule& rule, size_t i);
+Rule WithoutVariable(const Rule& rule, int var);  // drops every literal mentioning `var`
+Rule WithReplacedLiteral(const Rule& rule, size_t i, const Literal& l);
+
+// Literal constructors.
+Literal PredicateLiteral(SymbolId s, std::initializer_list<int> vars, bool positive);
+Literal PredicateLiteral(SymbolId s, const std::vector<int>& vars, bool positive);
+Literal Comparison(SymbolId f, const std::vector<int>& vars, Relation r, double value);
+
+// Calls f(args) for every tuple of `arity` variables drawn (with repetition) from `vars`.
+template <class F>
+void ForEachVariableTuple(const std::vector<int>& vars, int arity, F&& f) {
+  std::vector<int> tuple(static_cast<size_t>(arity), 0);
+  std::vector<size_t> at(static_cast<size_t>(arity), 0);
+  if (arity > 0 && vars.empty()) return;
+  while (true) {
+    for (int i = 0; i < arity; ++i) tuple[static_cast<size_t>(i)] = vars[at[static_cast<size_t>(i)]];
+    f(tuple);
+    int i = arity - 1;
+    while (i >= 0 && ++at[static_cast<size_t>(i)] == vars.size()) at[static_cast<size_t>(i--)] = 0;
+    if (i < 0) return;
+  }
+}
+
+}  // namespace rulelab::learn

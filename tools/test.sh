@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The whole test suite: install what is missing, build, run every test.
+# Usage: tools/test.sh            Release build: unit, CLI, API and browser tests
+#        tools/test.sh --sanitize the same tests under AddressSanitizer + UBSan
+#        tools/test.sh --fuzz     build the libFuzzer targets with clang and run each briefly
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+mode=${1:-release}
+"$root/tools/setup.sh" --test
+jobs=$(nproc)
+case "$mode" in
+  release|"")
+    "$root/tools/build.sh" Release "$root/build"
+    (cd "$root/build" && ctest --output-on-failure -j "$jobs")
+    ;;
+  --sanitize)
+    "$root/tools/build.sh" Sanitize "$root/build-sanitize"
+    (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --output-on-failure -j "$jobs" -LE no-sanitize)
+    ;;
+  --fuzz)
+    "$root/tests/fuzz/run.sh"
+    ;;
+  *) echo "usage: tools/test.sh [--sanitize|--fuzz]" >&2; exit 2 ;;
+esac
