@@ -8,5 +8,7 @@ namespace rulelab::cli {
 void AddScoreCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
 void AddLearnCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
 
 }  // namespace rulelab::cli

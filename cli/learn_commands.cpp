@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/learn/learner.h"
+#include "engine/logic/prediction.h"
 
 namespace rulelab::cli {
 
@@ -78,6 +79,50 @@ void AddLearnCommand(CLI::App& app) {
     std::printf("score %s  (%zu rules + default, %zu experiences, %.3f ms, %d search steps)\n",
                 FormatNumber(learner.score()).c_str(), rules.rules.size(), data.experiences.size(), seconds * 1e3,
                 learner.statistics().search.steps);
+  });
+}
+
+void AddEvaluateCommand(CLI::App& app) {
+  struct Options {
+    std::string symbols, rules, data, truth;
+    ScoreParameters params;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "judge a rule set on held-out experiences");
+  cmd->add_option("--true-rules", opt->truth, "also report the mean variational distance to these true rules");
+  cmd->add_option("--symbols", opt->symbols, "libPRADA symbols file")->required();
+  cmd->add_option("--rules", opt->rules, "the rules to judge (libPRADA rules file)")->required();
+  cmd->add_option("--data", opt->data, "held-out experiences (SASAS)")->required();
+  cmd->add_option("--p-min", opt->params.p_min, "noise likelihood of a rule")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--p-min-default", opt->params.p_min_default, "noise likelihood of the default rule")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", opt->json, "print one JSON object");
+  cmd->callback([opt]() {
+    const Vocabulary v = LoadSymbols(opt->symbols);
+    const RuleSet rules = LoadRules(v, opt->rules);
+    const prada::ExperienceFile data = LoadExperiences(v, opt->data);
+    const HeldOutEvaluation ev = OrExit(EvaluateHeldOut(v, rules, data.experiences, opt->params));
+    double vd = -1;
+    if (!opt->truth.empty()) {
+      const RuleSet truth = LoadRules(v, opt->truth);
+      vd = OrExit(MeanVariationalDistance(v, truth, rules, data.experiences));
+    }
+    if (opt->json) {
+      api::Json out = {{"experiences", ev.experiences},
+                       {"mean_log_likelihood", api::Number(ev.mean_log_likelihood)},
+                       {"accuracy", ev.accuracy},
+                       {"covered_by_rules", ev.covered_by_rules}};
+      if (vd >= 0) out["variational_distance"] = vd;
+      std::printf("%s\n", out.dump().c_str());
+      return;
+    }
+    std::printf("experiences                 %zu\n", ev.experiences);
+    std::printf("mean log-likelihood         %s\n", FormatNumber(ev.mean_log_likelihood).c_str());
+    std::printf("most likely next state      %.4f right\n", ev.accuracy);
+    std::printf("covered by a unique rule    %zu\n", ev.covered_by_rules);
+    if (vd >= 0) std::printf("variational distance        %.4f (mean over the experiences' state-action pairs)\n", vd);
   });
 }
 

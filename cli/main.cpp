@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   rulelab::cli::AddScoreCommand(app);
   rulelab::cli::AddCheckCommand(app);
   rulelab::cli::AddLearnCommand(app);
+  rulelab::cli::AddEvaluateCommand(app);
+  rulelab::cli::AddSimulateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@ add_library(rulelab_engine
   logic/rule.cpp
   logic/coverage.cpp
   logic/score.cpp
+  logic/prediction.cpp
   formats/prada_text.cpp
   formats/prada_symbols.cpp
   formats/prada_experiences.cpp
@@ -21,6 +22,7 @@ add_library(rulelab_engine
   learn/operators.cpp
   learn/search.cpp
   learn/learner.cpp
+  world/rules_world.cpp
 )
 target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads)

@@ -1,6 +1,8 @@
 #include "engine/formats/prada_symbols.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "engine/formats/prada_text.h"
@@ -196,25 +198,37 @@ Result<Vocabulary> ParseSymbols(std::string_view text, const std::string& source
       s.range = SymbolRange::kIntegers;
     } else if (range == "integer_set") {
       s.range = SymbolRange::kIntegerSet;
-      // The value list: the rest of the head, e.g. "[1,2,3,4]" or "[1, 2, 3]".
+      // The value list: the rest of the head, e.g. "[1,2,3,4]", "[1, 2, 3]" or "[1 2 3]"
+      // (MT array syntax: values separated by commas and/or blanks).
       std::string rest;
-      for (size_t i = 4; i < words.size(); ++i) rest += words[i];
+      for (size_t i = 4; i < words.size(); ++i) rest += (i > 4 ? " " : "") + words[i];
       words.resize(4);
       if (rest.size() < 2 || rest.front() != '[' || rest.back() != ']') {
         return Error::Parse(where + ": integer_set needs its values, as in [1,2,3]");
       }
-      std::string_view list(rest);
-      list = list.substr(1, list.size() - 2);
-      while (!list.empty()) {
-        const size_t comma = list.find(',');
-        const std::string_view item = list.substr(0, comma);
+      const std::string_view list = std::string_view(rest).substr(1, rest.size() - 2);
+      size_t i = 0;
+      auto skip_blanks = [&]() {
+        while (i < list.size() && list[i] == ' ') ++i;
+      };
+      bool after_comma = false;
+      while (true) {
+        skip_blanks();
+        if (i == list.size() && !after_comma) break;
+        size_t j = i;
+        while (j < list.size() && list[j] != ',' && list[j] != ' ') ++j;
+        const std::string_view item = list.substr(i, j - i);
         const auto value = ParseNumber(item);
-        if (!value || *value != static_cast<int>(*value)) {
+        // Range-check before converting: a double outside int's range does not convert.
+        if (!value || *value != std::floor(*value) || *value < std::numeric_limits<int>::min() ||
+            *value > std::numeric_limits<int>::max()) {
           return Error::Parse(where + ": bad value '" + std::string(item) + "' in the integer set");
         }
         s.range_values.push_back(static_cast<int>(*value));
-        if (comma == std::string_view::npos) break;
-        list.remove_prefix(comma + 1);
+        i = j;
+        skip_blanks();
+        after_comma = i < list.size() && list[i] == ',';
+        if (after_comma) ++i;
       }
     } else {
       return Error::Parse(where + ": unknown range '" + range + "' (binary, integers or integer_set)");

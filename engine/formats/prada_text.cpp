@@ -82,7 +82,8 @@ Result<std::vector<RawLiteral>> ParseLiterals(std::string_view text, const std::
     while (i < text.size() && text[i] != '(' && IsNameChar(text[i])) ++i;
     lit.name = std::string(text.substr(name_start, i - name_start));
     if (lit.name.empty()) {
-      return err(start, std::string("expected a literal such as on(1 2), found '") + text[i] + "'");
+      const std::string found = i < text.size() ? "'" + std::string(1, text[i]) + "'" : "the end of the line";
+      return err(start, "expected a literal such as on(1 2), found " + found);
     }
     if (i == text.size() || text[i] != '(') {
       return err(start, "literal '" + lit.name + "' needs an argument list in parentheses");

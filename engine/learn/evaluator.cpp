@@ -1,5 +1,6 @@
 #include "engine/learn/evaluator.h"
 
+#include <array>
 #include <cmath>
 
 #include "engine/learn/rule_edit.h"
@@ -67,6 +68,109 @@ EvaluationPtr RuleEvaluator::Evaluate(Rule rule, const Bitset* within) {
   ev->rule = std::move(rule);
   ++profile_->rules_evaluated;
   Scan(*ev, 0, within);
+  if (!ev->covered.empty()) FitOutcomes(*ev);
+  cache_.emplace(std::move(key), ev);
+  return ev->covered.empty() ? nullptr : ev;
+}
+
+EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Literal& literal) {
+  const Rule& base = parent.rule;
+  // Variables of the literal that the parent does not have.
+  int fresh = -1, num_fresh = 0;
+  {
+    std::array<bool, kMaxVariables> used{};
+    auto mark = [&](const Literal& l) {
+      for (int i = 0; i < l.arity; ++i) {
+        if (l.args[static_cast<size_t>(i)].is_var()) used[static_cast<size_t>(l.args[static_cast<size_t>(i)].var())] = true;
+      }
+    };
+    mark(base.action);
+    for (const auto& l : base.context) mark(l);
+    for (int i = 0; i < literal.arity; ++i) {
+      const Term t = literal.args[static_cast<size_t>(i)];
+      if (t.is_var() && !used[static_cast<size_t>(t.var())] && t.var() != fresh) {
+        fresh = t.var();
+        ++num_fresh;
+      }
+    }
+  }
+  Rule rule = base;
+  rule.context.push_back(literal);
+  if (parent.ambiguous > 0 || num_fresh > 1 || parent.scanned != data_.size() ||
+      (literal.is_function_literal() && fresh >= 0)) {
+    return Evaluate(std::move(rule), &parent.matched);
+  }
+  std::array<int, kMaxVariables> renamed;
+  Normalize(rule, &renamed);
+  std::string key = ContextKey(rule);
+  if (auto it = cache_.find(key); it != cache_.end()) {
+    ++profile_->cache_hits;
+    EvaluationPtr fresh_ev = Refresh(it->second);
+    return fresh_ev && !fresh_ev->covered.empty() ? fresh_ev : nullptr;
+  }
+  const auto t0 = Clock::now();
+  auto ev = std::make_shared<RuleEvaluation>();
+  ev->rule = std::move(rule);
+  ++profile_->rules_evaluated;
+  const size_t n = data_.size();
+  ev->coverage.Resize(n);
+  ev->matched = parent.matched;
+  ev->matched.Resize(n);
+  const bool predicate = !literal.is_function_literal();
+  const bool want = literal.relation == Relation::kTrue;
+  int idx[kMaxArity];
+  for (const CoveredExperience& c : parent.covered) {
+    const PreparedExperience& e = data_.at(c.index);
+    ++profile_->coverage_tests;
+    Binding b = c.binding;
+    bool keep = false;
+    if (fresh < 0) {
+      keep = predicate ? (ResolveArgs(e.pre, literal, b, idx) && e.pre.Holds(literal.symbol, idx)) == want
+                       : ComparisonHolds(e.pre, literal, b);
+    } else {
+      // The new reference must have exactly one object (not an action argument).
+      ContextMatcher::ActionObjects action_objects;
+      for (int i = 0; i < e.action.arity; ++i) {
+        const int local = e.pre.IndexOf(e.action.args[static_cast<size_t>(i)]);
+        if (local >= 0) action_objects.local[static_cast<size_t>(action_objects.count++)] = local;
+      }
+      int found = 0, found_object = -1;
+      for (int o = 0; o < e.pre.num_objects() && found < 2; ++o) {
+        if (action_objects.Contains(o)) continue;
+        b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(o);
+        const bool holds = ResolveArgs(e.pre, literal, b, idx) && e.pre.Holds(literal.symbol, idx);
+        if (holds == want) {
+          ++found;
+          found_object = o;
+        }
+      }
+      if (found == 0) ev->matched.Reset(c.index);
+      if (found > 1) ++ev->ambiguous;
+      keep = found == 1;
+      b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(found_object);
+    }
+    if (!keep) {
+      if (fresh < 0 && predicate) ev->matched.Reset(c.index);
+      continue;
+    }
+    // Translate the binding to the normalised variable numbering.
+    Binding nb;
+    for (int v = 0; v < kMaxVariables; ++v) {
+      if (renamed[static_cast<size_t>(v)] >= 0) nb.object[static_cast<size_t>(renamed[static_cast<size_t>(v)])] = b.object[static_cast<size_t>(v)];
+    }
+    ev->coverage.Set(c.index);
+    ev->covered.push_back({c.index, nb});
+  }
+  // Experiences the parent matched without covering may match the new rule too (a failing
+  // comparison stays failing, but a new reference there might be ambiguous): count them as
+  // possibly ambiguous when a reference was added.
+  if (fresh >= 0) {
+    Bitset others = parent.matched;
+    others.AndNot(parent.coverage);
+    ev->ambiguous += others.Count();
+  }
+  ev->scanned = n;
+  profile_->coverage_seconds += SecondsSince(t0);
   if (!ev->covered.empty()) FitOutcomes(*ev);
   cache_.emplace(std::move(key), ev);
   return ev->covered.empty() ? nullptr : ev;

@@ -32,7 +32,9 @@ struct RuleEvaluation {
   Rule rule;                                 // action, context, learned outcomes and noise
   Bitset coverage;                           // experiences the rule covers
   Bitset matched;                            // experiences with at least one predicate binding
-  size_t ambiguous = 0;                      // matched experiences with two or more bindings
+  // An upper bound on the matched experiences with two or more bindings; 0 means none, and
+  // then every specialisation's coverage follows from `covered` alone.
+  size_t ambiguous = 0;
   std::vector<CoveredExperience> covered;    // ascending experience index
   std::vector<double> log_likelihoods;       // per covered experience, unweighted
   std::vector<bool> noise_only;              // per covered experience: no outcome explains it
@@ -55,6 +57,12 @@ class RuleEvaluator {
   // `within`, when given, is a set of experiences that contains every experience the rule can
   // match (e.g. the `matched` set of a rule this one specialises); only those are scanned.
   EvaluationPtr Evaluate(Rule rule, const Bitset* within = nullptr);
+
+  // The evaluation of `parent`'s rule with `literal` added to its context. When the parent has
+  // no ambiguous match and the literal introduces at most one new variable, the coverage is
+  // derived from the parent's covered experiences (a literal can only filter bindings, and a
+  // new reference must be unique given them) instead of rescanning the data.
+  EvaluationPtr Specialize(const RuleEvaluation& parent, const Literal& literal);
 
   // Brings an evaluation up to date with the dataset (new experiences, changed weights).
   EvaluationPtr Refresh(const EvaluationPtr& e);

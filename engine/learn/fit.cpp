@@ -43,12 +43,14 @@ struct Objective {
 };
 
 // Closed form when every pattern holds at most one outcome. With W_o the weight explained by
-// outcome o, W_0 the weight only noise explains, and k' the outcomes with W_o > 0, the
-// stationarity conditions W_o / (p_o + c q) = λ and W_0 / q + c k' λ = λ give λ = W,
-// q = W_0 / (W (1 − c k')) and p_o = W_o / W − c q; outcomes explaining nothing get 0 (their
-// gradient c q·... is below λ). Returns false when some p_o would be negative: then p_o = 0 is
-// on the boundary and Newton decides.
-bool ClosedForm(int k, const std::vector<ExplanationPattern>& patterns, double c, FitResult& r) {
+// outcome o, W_0 the weight only noise explains, W' = W − W_0, k' the outcomes with W_o > 0
+// and c = p_min, the stationarity conditions W_o / (p_o + c q) = λ (explaining outcomes) and
+// W_0 / q + c k' λ = λ (noise) give λ = W, q = W_0 / (W (1 − c k')), p_o = W_o / W − c q.
+// When that q is below the noise floor f, the bound is active: q = f, λ = W' / (1 − f + c k' f),
+// p_o = W_o / λ − c f, optimal iff the noise gradient c k' λ + W_0 / f does not exceed λ.
+// Outcomes explaining nothing get 0. Returns false when the conditions fail (Newton decides).
+bool ClosedForm(int k, const std::vector<ExplanationPattern>& patterns, double c, double floor, double tolerance,
+                FitResult& r) {
   double total = 0, unexplained = 0;
   std::vector<double> w(static_cast<size_t>(k), 0.0);
   for (const auto& g : patterns) {
@@ -58,12 +60,20 @@ bool ClosedForm(int k, const std::vector<ExplanationPattern>& patterns, double c
   }
   if (total <= 0) return false;
   const auto explaining = static_cast<double>(std::count_if(w.begin(), w.end(), [](double x) { return x > 0; }));
-  const double q = unexplained > 0 ? unexplained / (total * (1 - c * explaining)) : 0.0;
+  double q = unexplained > 0 ? unexplained / (total * (1 - c * explaining)) : 0.0;
+  double lambda = total;
+  if (q < floor) {
+    q = floor;
+    const double explained = total - unexplained;
+    if (explained <= 0) return false;
+    lambda = explained / (1 - floor + c * explaining * floor);
+    if (c * explaining * lambda + unexplained / floor > lambda * (1 + tolerance)) return false;
+  }
   r.probabilities.assign(static_cast<size_t>(k), 0.0);
   for (int o = 0; o < k; ++o) {
     const double wo = w[static_cast<size_t>(o)];
     if (wo <= 0) continue;
-    const double p = wo / total - c * q;
+    const double p = wo / lambda - c * q;
     if (p < 0) return false;
     r.probabilities[static_cast<size_t>(o)] = p;
   }
@@ -85,20 +95,21 @@ double LogLikelihood(const std::vector<ExplanationPattern>& patterns, const std:
   return f;
 }
 
-FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& patterns, double p_min, double tolerance) {
+FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& patterns, double p_min, double min_noise,
+                           double tolerance) {
   FitResult r;
   if (k == 0 || patterns.empty()) {
     r.probabilities.assign(static_cast<size_t>(k), 0.0);
     r.noise = 1.0;
     if (k > 0 && patterns.empty()) {
       // Nothing to explain: any distribution is optimal; keep it uniform over the outcomes.
-      for (auto& p : r.probabilities) p = 1.0 / k;
-      r.noise = 0;
+      for (auto& p : r.probabilities) p = (1.0 - min_noise) / k;
+      r.noise = min_noise;
     }
     r.log_likelihood = LogLikelihood(patterns, r.probabilities, r.noise, p_min);
     return r;
   }
-  if (ClosedForm(k, patterns, p_min, r)) {
+  if (ClosedForm(k, patterns, p_min, min_noise, tolerance, r)) {
     r.log_likelihood = LogLikelihood(patterns, r.probabilities, r.noise, p_min);
     return r;
   }
@@ -120,6 +131,13 @@ FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& pattern
   }
   x /= total;
   x = 0.99 * x + Eigen::VectorXd::Constant(n, 0.01 / n);
+  // Lower bounds: 0 for the outcomes, min_noise for the noise.
+  Eigen::VectorXd lower = Eigen::VectorXd::Zero(n);
+  lower[k] = min_noise;
+  if (x[k] < 2 * min_noise) {
+    x[k] = 2 * min_noise;
+    x /= x.sum();
+  }
 
   Eigen::VectorXd grad(n);
   Eigen::MatrixXd hess(n, n);
@@ -134,8 +152,9 @@ FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& pattern
     std::vector<int> free;
     for (int i = 0; i < n; ++i) {
       const double excess = grad[i] - lambda;
-      if (excess > tolerance * total || x[i] * std::fabs(excess) > tolerance * total) optimal = false;
-      if (x[i] > 0 || excess > tolerance * total) free.push_back(i);
+      const double slack = x[i] - lower[i];
+      if (excess > tolerance * total || slack * std::fabs(excess) > tolerance * total) optimal = false;
+      if (slack > 0 || excess > tolerance * total) free.push_back(i);
     }
     if (optimal) break;
     // Newton step on the free coordinates with Σ d = 0:
@@ -163,12 +182,12 @@ FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& pattern
       slope = grad.dot(d);
       if (!(slope > 0)) break;
     }
-    // Largest step that keeps x ≥ 0; coordinates that reach 0 are fixed there.
+    // Largest step that keeps x ≥ lower; a coordinate that reaches its bound is fixed there.
     double t_max = INFINITY;
     int blocking = -1;
     for (int i = 0; i < n; ++i) {
-      if (d[i] < 0 && -x[i] / d[i] < t_max) {
-        t_max = -x[i] / d[i];
+      if (d[i] < 0 && -(x[i] - lower[i]) / d[i] < t_max) {
+        t_max = -(x[i] - lower[i]) / d[i];
         blocking = i;
       }
     }
@@ -177,9 +196,12 @@ FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& pattern
     double fn = -INFINITY;
     for (int ls = 0; ls < 60; ++ls) {
       next = x + t * d;
-      if (t == t_max && blocking >= 0) next[blocking] = 0;
-      for (int i = 0; i < n; ++i) next[i] = std::max(0.0, next[i]);
-      next /= next.sum();
+      if (t == t_max && blocking >= 0) next[blocking] = lower[blocking];
+      for (int i = 0; i < n; ++i) next[i] = std::max(lower[i], next[i]);
+      // Σ d = 0 keeps the sum at 1 up to rounding; renormalise the outcomes only, so the noise
+      // bound stays exact.
+      const double outcomes = next.head(k).sum();
+      if (outcomes > 0) next.head(k) *= (1 - next[k]) / outcomes;
       fn = obj.Value(next);
       if (fn >= f + 1e-4 * t * slope || fn >= f) break;
       t *= 0.5;

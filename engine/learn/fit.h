@@ -31,11 +31,13 @@ struct FitResult {
   int iterations = 0;                 // Newton iterations (0: closed form)
 };
 
-// REQUIRES: p_min > 0; pattern outcome indices in [0, num_outcomes).
+// REQUIRES: p_min > 0; 0 <= min_noise < 1; pattern outcome indices in [0, num_outcomes).
+// The noise probability is kept at or above `min_noise`, so that a learned rule never gives
+// an experience it has not seen probability 0 (libPRADA floors it at 1e-5).
 // `tolerance` bounds the relative KKT residual: |∂L/∂p_o − λ| ≤ tolerance · W for every
 // outcome with p_o > 0, and ∂L/∂p_o ≤ λ (1 + tolerance) for p_o = 0, where W is the total weight.
 FitResult FitProbabilities(int num_outcomes, const std::vector<ExplanationPattern>& patterns, double p_min,
-                           double tolerance = 1e-10);
+                           double min_noise = 0, double tolerance = 1e-10);
 
 // L(p) for given probabilities (the objective above).
 double LogLikelihood(const std::vector<ExplanationPattern>& patterns, const std::vector<double>& p, double noise,

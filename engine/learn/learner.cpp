@@ -2,17 +2,25 @@
 
 namespace rulelab::learn {
 
+namespace {
+
+OutcomeParameters OutcomeParametersOf(const LearnerParameters& p) {
+  OutcomeParameters op;
+  op.alpha = p.score.alpha;
+  op.p_min = p.score.p_min;
+  op.fit_tolerance = p.fit_tolerance;
+  op.min_noise = p.min_noise;
+  return op;
+}
+
+}  // namespace
+
 Learner::Learner(const Vocabulary& vocabulary, LearnerParameters parameters)
     : vocabulary_(&vocabulary),
       parameters_(std::move(parameters)),
       rng_(parameters_.seed),
-      data_(std::make_unique<Dataset>(vocabulary)) {
-  OutcomeParameters op;
-  op.alpha = parameters_.score.alpha;
-  op.p_min = parameters_.score.p_min;
-  op.fit_tolerance = parameters_.fit_tolerance;
-  evaluator_ = std::make_unique<RuleEvaluator>(*data_, op, &profile_);
-}
+      data_(std::make_unique<Dataset>(vocabulary)),
+      evaluator_(std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_)) {}
 
 Learner::~Learner() = default;
 
@@ -25,11 +33,7 @@ Status Learner::Fit(const std::vector<Experience>& experiences) {
   hypothesis_ = Hypothesis();
   evaluator_.reset();
   data_ = std::move(data);
-  OutcomeParameters op;
-  op.alpha = parameters_.score.alpha;
-  op.p_min = parameters_.score.p_min;
-  op.fit_tolerance = parameters_.fit_tolerance;
-  evaluator_ = std::make_unique<RuleEvaluator>(*data_, op, &profile_);
+  evaluator_ = std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_);
   rng_.Seed(parameters_.seed);
   Search(true);
   return Status::Ok();

@@ -22,6 +22,7 @@ struct LearnerParameters {
   SearchParameters search;           // step cap 10000 operator applications
   OperatorParameters operators;
   double fit_tolerance = 1e-10;      // KKT tolerance of the probability fit (fit.h)
+  double min_noise = 1e-6;           // floor of a learned rule's noise probability
   uint64_t seed = 1;                 // seeds the operator choice
   size_t max_cached_rules = 100000;  // rule evaluations kept between searches
 };

@@ -196,8 +196,8 @@ class SplitOnLiterals : public SearchOperator {
     for (const EvaluationPtr& r : h.rules()) {
       ForEachAbsentPredicate(ctx.data.vocabulary(), r->rule, [&](const Literal& l) {
         if (Pointless(SplitCovered(ctx.data, *r, l))) return;
-        EvaluationPtr yes = ctx.evaluator.Evaluate(WithLiteral(r->rule, l), &r->matched);
-        EvaluationPtr no = ctx.evaluator.Evaluate(WithLiteral(r->rule, Negated(l)), &r->matched);
+        EvaluationPtr yes = ctx.evaluator.Specialize(*r, l);
+        EvaluationPtr no = ctx.evaluator.Specialize(*r, Negated(l));
         if (yes && no) out.push_back({{yes, no}, -1});
       });
     }
@@ -212,7 +212,7 @@ class AddLiterals : public SearchOperator {
       ForEachAbsentPredicate(ctx.data.vocabulary(), r->rule, [&](const Literal& pos) {
         for (const Literal& l : {pos, Negated(pos)}) {
           if (Pointless(SplitCovered(ctx.data, *r, l))) continue;
-          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, l), &r->matched)) out.push_back({{ev}, -1});
+          if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, l)) out.push_back({{ev}, -1});
         }
       });
     }
@@ -237,7 +237,7 @@ class AddReferences : public SearchOperator {
           // not upright" (libPRADA forbids these; under unique binding they are well defined).
           for (bool positive : {true, false}) {
             const Literal l = PredicateLiteral(s, tuple, positive);
-            if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, l), &r->matched)) {
+            if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, l)) {
               out.push_back({{ev}, -1});
             }
           }
@@ -298,8 +298,7 @@ class SplitOnEqualities : public SearchOperator {
         if (ContextConstrains(r->rule, f, vars)) return;
         Candidate c;
         for (double value : ctx.data.SeenValues(f)) {
-          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, Comparison(f, vars, Relation::kEqual, value)),
-                                                        &r->matched)) {
+          if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, Comparison(f, vars, Relation::kEqual, value))) {
             c.add.push_back(ev);
           }
         }
@@ -320,9 +319,9 @@ class SplitOnInequalities : public SearchOperator {
         for (size_t k = 0; k + 1 < values.size(); ++k) {
           const Literal le = Comparison(f, vars, Relation::kLessEqual, values[k]);
           if (Pointless(SplitCovered(ctx.data, *r, le))) continue;
-          EvaluationPtr low = ctx.evaluator.Evaluate(WithLiteral(r->rule, le), &r->matched);
+          EvaluationPtr low = ctx.evaluator.Specialize(*r, le);
           EvaluationPtr high =
-              ctx.evaluator.Evaluate(WithLiteral(r->rule, Comparison(f, vars, Relation::kGreater, values[k])), &r->matched);
+              ctx.evaluator.Specialize(*r, Comparison(f, vars, Relation::kGreater, values[k]));
           if (low && high) out.push_back({{low, high}, -1});
         }
       });
@@ -371,7 +370,7 @@ class MakeInterval : public SearchOperator {
           if (upper ? value >= l.value : value <= l.value) continue;
           const Literal bound = Comparison(l.symbol, vars, upper ? Relation::kGreaterEqual : Relation::kLessEqual, value);
           if (Pointless(SplitCovered(ctx.data, *r, bound))) continue;
-          if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, bound), &r->matched)) {
+          if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, bound)) {
             out.push_back({{ev}, -1});
           }
         }
@@ -405,7 +404,7 @@ class AddAbstractEquality : public SearchOperator {
         if (!v.at(f).is_primitive() || ContextConstrains(r->rule, f, vars)) return;
         // Only worth it when some covered experience changes this atom.
         const Literal any = Comparison(f, vars, Relation::kAnyValue, 0);
-        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithLiteral(r->rule, any), &r->matched)) out.push_back({{ev}, -1});
+        if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, any)) out.push_back({{ev}, -1});
       });
     }
   }

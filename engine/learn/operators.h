@@ -37,7 +37,7 @@ struct OperatorParameters {
   // (libPRADA: none at all when 6 or more objects changed).
   int max_explain_references = 5;
   // ExplainExperiences includes negated literals over the objects in the first context.
-  bool explain_negations = true;
+  bool explain_negations = false;
   // ExplainExperiences trims its rule literal by literal (Pasula's step 4).
   bool explain_trim = true;
 };

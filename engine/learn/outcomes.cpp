@@ -96,7 +96,7 @@ class OutcomeSearch {
     for (auto& [outcomes, weight] : groups) patterns.push_back({outcomes, weight});
     Evaluation ev;
     const auto t0 = std::chrono::steady_clock::now();
-    ev.fit = FitProbabilities(static_cast<int>(set.size()), patterns, p_.p_min, p_.fit_tolerance);
+    ev.fit = FitProbabilities(static_cast<int>(set.size()), patterns, p_.p_min, p_.min_noise, p_.fit_tolerance);
     fit_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int id : set) ev.literals += static_cast<int>(literals_[static_cast<size_t>(id)].size());
     ev.objective = ev.fit.log_likelihood - p_.alpha * ev.literals;

@@ -29,6 +29,7 @@ struct OutcomeParameters {
   double alpha = 0.5;
   double p_min = 1e-10;
   double fit_tolerance = 1e-10;
+  double min_noise = 1e-6;  // the noise probability of a learned rule is at least this
   // At most this many candidate outcomes enter the search (the most weighty); the rest of
   // the change sets are left to the noise outcome. 64 keeps explanation sets in one word.
   int max_candidates = 64;

@@ -52,7 +52,9 @@ int FreshVariable(const Rule& rule) {
   return -1;
 }
 
-void Normalize(Rule& rule) {
+void Normalize(Rule& rule) { Normalize(rule, nullptr); }
+
+void Normalize(Rule& rule, std::array<int, kMaxVariables>* renamed) {
   rule.outcomes.clear();
   rule.noise_probability = 0;
   std::array<int, kMaxVariables> map;
@@ -63,31 +65,43 @@ void Normalize(Rule& rule) {
     if (t.is_var() && map[static_cast<size_t>(t.var())] < 0) map[static_cast<size_t>(t.var())] = next++;
   }
   // Sort the context with every reference replaced by one placeholder, then number the
-  // references by first appearance in that order.
+  // references by first appearance in that order (ties keep their original order).
   constexpr int kPlaceholder = kMaxVariables - 1;
-  std::vector<std::pair<Literal, size_t>> masked;
-  masked.reserve(rule.context.size());
-  for (size_t i = 0; i < rule.context.size(); ++i) {
-    Literal l = rule.context[i];
+  const size_t n = rule.context.size();
+  bool has_references = false;
+  std::vector<Literal> masked(rule.context);
+  for (Literal& l : masked) {
     for (int a = 0; a < l.arity; ++a) {
       Term& t = l.args[static_cast<size_t>(a)];
-      if (t.is_var() && map[static_cast<size_t>(t.var())] < 0) t = Term::Var(kPlaceholder);
-      else if (t.is_var()) t = Term::Var(map[static_cast<size_t>(t.var())]);
+      if (!t.is_var()) continue;
+      if (map[static_cast<size_t>(t.var())] < 0) {
+        t = Term::Var(kPlaceholder);
+        has_references = true;
+      } else {
+        t = Term::Var(map[static_cast<size_t>(t.var())]);
+      }
     }
-    masked.emplace_back(l, i);
   }
-  std::stable_sort(masked.begin(), masked.end(),
-                   [](const auto& a, const auto& b) { return CanonicalLess(a.first, b.first); });
-  for (const auto& [masked_literal, original] : masked) {
-    const Literal& l = rule.context[original];
-    for (int a = 0; a < l.arity; ++a) {
-      const Term t = l.args[static_cast<size_t>(a)];
-      if (t.is_var() && map[static_cast<size_t>(t.var())] < 0) map[static_cast<size_t>(t.var())] = next++;
+  if (has_references) {
+    std::vector<uint32_t> order(n);
+    for (uint32_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      if (CanonicalLess(masked[a], masked[b])) return true;
+      if (CanonicalLess(masked[b], masked[a])) return false;
+      return a < b;
+    });
+    for (uint32_t k : order) {
+      const Literal& l = rule.context[k];
+      for (int a = 0; a < l.arity; ++a) {
+        const Term t = l.args[static_cast<size_t>(a)];
+        if (t.is_var() && map[static_cast<size_t>(t.var())] < 0) map[static_cast<size_t>(t.var())] = next++;
+      }
     }
   }
   Rename(rule.action, map);
   for (auto& l : rule.context) Rename(l, map);
   CanonicalizeLiterals(rule.context);
+  if (renamed) *renamed = map;
 }
 
 std::string ContextKey(const Rule& rule) {

@@ -3,9 +3,11 @@
 // are recognised as one (and share one cache entry).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include "engine/core/tuples.h"
 #include "engine/logic/rule.h"
 
 namespace rulelab::learn {
@@ -15,6 +17,8 @@ namespace rulelab::learn {
 // references alike, and the context is put in canonical order. Outcomes are dropped: they
 // are always re-learned for a changed context.
 void Normalize(Rule& rule);
+// The same, reporting how variables were renamed: renamed[old] = new (-1: not in the rule).
+void Normalize(Rule& rule, std::array<int, kMaxVariables>* renamed);
 
 // A key identifying a normalised rule's action and context (not its outcomes).
 std::string ContextKey(const Rule& rule);
@@ -41,19 +45,14 @@ Literal PredicateLiteral(SymbolId s, std::initializer_list<int> vars, bool posit
 Literal PredicateLiteral(SymbolId s, const std::vector<int>& vars, bool positive);
 Literal Comparison(SymbolId f, const std::vector<int>& vars, Relation r, double value);
 
-// Calls f(args) for every tuple of `arity` variables drawn (with repetition) from `vars`.
+// Calls f(tuple) for every tuple of `arity` variables drawn (with repetition) from `vars`.
 template <class F>
 void ForEachVariableTuple(const std::vector<int>& vars, int arity, F&& f) {
   std::vector<int> tuple(static_cast<size_t>(arity), 0);
-  std::vector<size_t> at(static_cast<size_t>(arity), 0);
-  if (arity > 0 && vars.empty()) return;
-  while (true) {
-    for (int i = 0; i < arity; ++i) tuple[static_cast<size_t>(i)] = vars[at[static_cast<size_t>(i)]];
-    f(tuple);
-    int i = arity - 1;
-    while (i >= 0 && ++at[static_cast<size_t>(i)] == vars.size()) at[static_cast<size_t>(i--)] = 0;
-    if (i < 0) return;
-  }
+  ForEachTuple(static_cast<int>(vars.size()), arity, [&](const int* idx) {
+    for (int i = 0; i < arity; ++i) tuple[static_cast<size_t>(i)] = vars[static_cast<size_t>(idx[i])];
+    f(static_cast<const std::vector<int>&>(tuple));
+  });
 }
 
 }  // namespace rulelab::learn

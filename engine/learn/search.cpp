@@ -1,8 +1,6 @@
 #include "engine/learn/search.h"
 
 #include <deque>
-#include <cstdio>
-#include <cstdlib>
 
 namespace rulelab::learn {
 
@@ -92,10 +90,6 @@ Hypothesis RuleSearch::Run(SearchContext& ctx, Hypothesis h, const SearchParamet
       continue;
     }
     h = candidates[static_cast<size_t>(best)].Apply(h);
-    if (getenv("RULELAB_TRACE")) {
-      fprintf(stderr, "step %d %s: %.6f -> %.6f (%zu candidates)\n", step, operators_[op]->name(), score, best_score, candidates.size());
-      for (const auto& r : h.rules()) fprintf(stderr, "   %s", FormatRule(ctx.data.vocabulary(), r->rule).c_str());
-    }
     score = best_score;
     ++os.accepted;
     ++stats->accepted;

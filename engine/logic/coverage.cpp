@@ -142,7 +142,7 @@ bool ContextMatcher::StepHolds(const Facts& pre, const Step& step, const Binding
 }
 
 int ContextMatcher::Search(const Facts& pre, size_t step, Binding& b, Binding* first, int found,
-                           int limit, const std::vector<bool>& is_action_object) const {
+                           int limit, const ActionObjects& action_objects) const {
   if (step == steps_.size()) {
     if (found == 0 && first) *first = b;
     return found + 1;
@@ -150,36 +150,39 @@ int ContextMatcher::Search(const Facts& pre, size_t step, Binding& b, Binding* f
   const Step& s = steps_[step];
   int16_t& slot = b.object[static_cast<size_t>(s.var)];
   for (int o = 0; o < pre.num_objects() && found < limit; ++o) {
-    if (is_action_object[static_cast<size_t>(o)]) continue;
+    if (action_objects.Contains(o)) continue;
     slot = static_cast<int16_t>(o);
-    if (StepHolds(pre, s, b)) found = Search(pre, step + 1, b, first, found, limit, is_action_object);
+    if (StepHolds(pre, s, b)) found = Search(pre, step + 1, b, first, found, limit, action_objects);
   }
   slot = -1;
   return found;
 }
 
+namespace {
+
+ContextMatcher::ActionObjects LocalActionObjects(const Facts& pre, const GroundAtom& action) {
+  ContextMatcher::ActionObjects a;
+  for (int i = 0; i < action.arity; ++i) {
+    const int local = pre.IndexOf(action.args[static_cast<size_t>(i)]);
+    if (local >= 0) a.local[static_cast<size_t>(a.count++)] = local;
+  }
+  return a;
+}
+
+}  // namespace
+
 int ContextMatcher::CountDeicticBindings(const Facts& pre, const GroundAtom& action, int limit) const {
   Binding b;
   if (!BindAction(pre, action, b) || !StepHolds(pre, steps_[0], b)) return -1;
-  std::vector<bool> is_action_object(static_cast<size_t>(pre.num_objects()), false);
-  for (int i = 0; i < action.arity; ++i) {
-    const int local = pre.IndexOf(action.args[static_cast<size_t>(i)]);
-    if (local >= 0) is_action_object[static_cast<size_t>(local)] = true;
-  }
-  return Search(pre, 1, b, nullptr, 0, limit, is_action_object);
+  return Search(pre, 1, b, nullptr, 0, limit, LocalActionObjects(pre, action));
 }
 
 ContextMatcher::Match ContextMatcher::Classify(const Facts& pre, const GroundAtom& action, Binding* binding) const {
   Binding b;
   if (!BindAction(pre, action, b) || !StepHolds(pre, steps_[0], b)) return Match::kNone;
   if (steps_.size() > 1) {
-    std::vector<bool> is_action_object(static_cast<size_t>(pre.num_objects()), false);
-    for (int i = 0; i < action.arity; ++i) {
-      const int local = pre.IndexOf(action.args[static_cast<size_t>(i)]);
-      if (local >= 0) is_action_object[static_cast<size_t>(local)] = true;
-    }
     Binding unique;
-    const int n = Search(pre, 1, b, &unique, 0, 2, is_action_object);
+    const int n = Search(pre, 1, b, &unique, 0, 2, LocalActionObjects(pre, action));
     if (n == 0) return Match::kNone;
     if (n > 1) return Match::kAmbiguous;
     b = unique;
@@ -193,6 +196,30 @@ ContextMatcher::Match ContextMatcher::Classify(const Facts& pre, const GroundAto
 
 bool ContextMatcher::Covers(const Facts& pre, const GroundAtom& action, Binding* binding) const {
   return Classify(pre, action, binding) == Match::kCovers;
+}
+
+State ApplyOutcome(const State& pre, const Facts& facts, const Outcome& outcome, const Binding& b) {
+  State next = pre;
+  for (const Literal& l : outcome.changes) {
+    int idx[kMaxArity];
+    if (!ResolveArgs(facts, l, b, idx)) continue;
+    GroundAtom atom;
+    atom.symbol = l.symbol;
+    atom.arity = l.arity;
+    for (int i = 0; i < l.arity; ++i) atom.args[static_cast<size_t>(i)] = facts.object(idx[i]);
+    switch (l.relation) {
+      case Relation::kTrue: next.SetAtom(atom, true); break;
+      case Relation::kFalse: next.SetAtom(atom, false); break;
+      case Relation::kEqual: next.SetValue(atom, l.value); break;
+      case Relation::kIncrement:
+        if (const double* v = pre.Value(atom)) {
+          next.SetValue(atom, ClampToRange(facts.vocabulary().at(l.symbol), *v + l.value));
+        }
+        break;
+      default: break;
+    }
+  }
+  return next;
 }
 
 bool Explains(const Outcome& outcome, const Binding& b, const Facts& pre, const Facts& post,

@@ -51,6 +51,18 @@ class ContextMatcher {
   // literal over action arguments alone fails.
   int CountDeicticBindings(const Facts& pre, const GroundAtom& action, int limit) const;
 
+  // The local indices of the action's arguments, which deictic references may not bind.
+  struct ActionObjects {
+    std::array<int, kMaxArity> local{};
+    int count = 0;
+    bool Contains(int o) const {
+      for (int i = 0; i < count; ++i) {
+        if (local[static_cast<size_t>(i)] == o) return true;
+      }
+      return false;
+    }
+  };
+
  private:
   struct Step {
     int var = -1;                       // the variable bound at this step (-1: the root)
@@ -59,7 +71,7 @@ class ContextMatcher {
   bool BindAction(const Facts& pre, const GroundAtom& action, Binding& b) const;
   bool StepHolds(const Facts& pre, const Step& step, const Binding& b) const;
   int Search(const Facts& pre, size_t step, Binding& b, Binding* first, int found, int limit,
-             const std::vector<bool>& is_action_object) const;
+             const ActionObjects& action_objects) const;
 
   Literal action_;
   int num_vars_ = 0;
@@ -73,6 +85,11 @@ bool ComparisonHolds(const Facts& pre, const Literal& l, const Binding& b);
 // Resolves a rule literal's arguments to local indices under `b`; false when an argument is
 // an unbound variable or an object not in the state.
 bool ResolveArgs(const Facts& f, const Literal& l, const Binding& b, int* idx);
+
+// The state `outcome` produces from `pre` under binding `b` (local indices of `facts`, the
+// derived facts of `pre`): the same successor Explains() compares against. Literals over
+// unbound variables are skipped.
+State ApplyOutcome(const State& pre, const Facts& facts, const Outcome& outcome, const Binding& b);
 
 // Whether `outcome` under `b` turns `pre` into `post` exactly on the primitives.
 // `num_changes` is the size of the experience's primitive StateChange.

@@ -1,5 +1,7 @@
 #include "engine/logic/facts.h"
 
+#include "engine/core/tuples.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -62,28 +64,6 @@ std::optional<double> Facts::Value(const GroundAtom& atom) const {
   if (!v) return std::nullopt;
   return *v;
 }
-
-namespace {
-
-// Calls f(idx) for every tuple of `arity` local indices in [0, n), in lexicographic order,
-// which is also the order of table offsets.
-template <class F>
-void ForEachTuple(int n, int arity, F&& f) {
-  std::array<int, kMaxArity> idx{};
-  if (arity == 0) {
-    f(idx.data());
-    return;
-  }
-  if (n == 0) return;
-  while (true) {
-    f(idx.data());
-    int i = arity - 1;
-    while (i >= 0 && ++idx[static_cast<size_t>(i)] == n) idx[static_cast<size_t>(i--)] = 0;
-    if (i < 0) return;
-  }
-}
-
-}  // namespace
 
 std::vector<GroundAtom> Facts::TrueAtoms(SymbolId s) const {
   std::vector<GroundAtom> out;

@@ -69,7 +69,8 @@ bool CanonicalLess(const Literal& a, const Literal& b) {
 }
 
 void CanonicalizeLiterals(std::vector<Literal>& ls) {
-  std::sort(ls.begin(), ls.end(), CanonicalLess);
+  // Rules are mostly edited one literal at a time, so the list is often sorted already.
+  if (!std::is_sorted(ls.begin(), ls.end(), CanonicalLess)) std::sort(ls.begin(), ls.end(), CanonicalLess);
   ls.erase(std::unique(ls.begin(), ls.end()), ls.end());
 }
 
