@@ -78,6 +78,25 @@ class Bitset {
     }
   }
 
+  // Calls f(i) for every set bit i in [begin, end), in increasing order; f returns false to stop.
+  template <class F>
+  void ForEachInRange(size_t begin, size_t end, F&& f) const {
+    if (begin >= end) return;
+    size_t wi = begin >> 6;
+    uint64_t w = words_[wi] & (~uint64_t{0} << (begin & 63));
+    const size_t last = (end - 1) >> 6;
+    while (true) {
+      if (wi == last && ((end & 63) != 0)) w &= (uint64_t{1} << (end & 63)) - 1;
+      while (w) {
+        const size_t i = wi * 64 + static_cast<size_t>(std::countr_zero(w));
+        if (!f(i)) return;
+        w &= w - 1;
+      }
+      if (wi == last) return;
+      w = words_[++wi];
+    }
+  }
+
   bool operator==(const Bitset& o) const = default;
 
   const std::vector<uint64_t>& words() const { return words_; }

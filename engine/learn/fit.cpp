@@ -157,19 +157,23 @@ FitResult FitProbabilities(int k, const std::vector<ExplanationPattern>& pattern
       if (slack > 0 || excess > tolerance * total) free.push_back(i);
     }
     if (optimal) break;
-    // Newton step on the free coordinates with Σ d = 0:
-    //   [H_FF 1; 1ᵀ 0] [d; −ν] = [−g_F; 0]
+    // Newton step on the free coordinates F with Σ d = 0: with A = −H_FF (positive
+    // semidefinite), d = A⁻¹(g − ν1) and ν = 1ᵀA⁻¹g / 1ᵀA⁻¹1. A tiny ridge keeps A definite
+    // when two outcomes explain exactly the same experiences.
     const int m = static_cast<int>(free.size());
-    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(m + 1, m + 1);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m + 1);
-    for (int a = 0; a < m; ++a) {
-      for (int b = 0; b < m; ++b) kkt(a, b) = hess(free[static_cast<size_t>(a)], free[static_cast<size_t>(b)]);
-      kkt(a, m) = kkt(m, a) = 1;
-      rhs[a] = -grad[free[static_cast<size_t>(a)]];
+    Eigen::MatrixXd a(m, m);
+    Eigen::VectorXd gf(m);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < m; ++j) a(i, j) = -hess(free[static_cast<size_t>(i)], free[static_cast<size_t>(j)]);
+      gf[i] = grad[free[static_cast<size_t>(i)]];
     }
-    Eigen::VectorXd sol = kkt.completeOrthogonalDecomposition().solve(rhs);
+    a.diagonal().array() += 1e-12 * a.diagonal().cwiseAbs().maxCoeff() + 1e-300;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(a);
+    const Eigen::VectorXd ag = ldlt.solve(gf);
+    const Eigen::VectorXd a1 = ldlt.solve(Eigen::VectorXd::Ones(m));
+    const double nu = ag.sum() / a1.sum();
     Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
-    for (int a = 0; a < m; ++a) d[free[static_cast<size_t>(a)]] = sol[a];
+    for (int i = 0; i < m; ++i) d[free[static_cast<size_t>(i)]] = ag[i] - nu * a1[i];
     double slope = grad.dot(d);
     if (!(slope > 0) || !d.allFinite()) {
       // Not an ascent direction (a singular Hessian): fall back to the projected gradient.

@@ -13,6 +13,7 @@ namespace {
 
 // Literal args from ground args via the inverse binding; false if an object is unbound.
 bool Variabilise(const GroundAtom& atom, const Facts& pre, const std::vector<int>& var_of_object, Literal* l) {
+  *l = Literal();  // unused argument slots must be default, or equal literals compare unequal
   l->symbol = atom.symbol;
   l->arity = atom.arity;
   for (int i = 0; i < atom.arity; ++i) {

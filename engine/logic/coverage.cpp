@@ -108,6 +108,14 @@ ContextMatcher::ContextMatcher(const Rule& rule) : action_(rule.action), num_var
     bound[static_cast<size_t>(step.var)] = true;
     refs.erase(refs.begin() + static_cast<long>(best));
     take_ready(step);
+    for (size_t i = 0; i < step.literals.size() && step.generator < 0; ++i) {
+      const Literal& l = step.literals[i];
+      if (l.relation != Relation::kTrue) continue;
+      const bool unary = l.arity == 1 && l.args[0].is_var() && l.args[0].var() == step.var;
+      const bool binary = l.arity == 2 && l.args[1].is_var() && l.args[1].var() == step.var &&
+                          !(l.args[0].is_var() && l.args[0].var() == step.var);
+      if (unary || binary) step.generator = static_cast<int>(i);
+    }
     steps_.push_back(std::move(step));
   }
 }
@@ -149,10 +157,32 @@ int ContextMatcher::Search(const Facts& pre, size_t step, Binding& b, Binding* f
   }
   const Step& s = steps_[step];
   int16_t& slot = b.object[static_cast<size_t>(s.var)];
-  for (int o = 0; o < pre.num_objects() && found < limit; ++o) {
-    if (action_objects.Contains(o)) continue;
-    slot = static_cast<int16_t>(o);
-    if (StepHolds(pre, s, b)) found = Search(pre, step + 1, b, first, found, limit, action_objects);
+  auto try_object = [&](int o) {
+    if (!action_objects.Contains(o)) {
+      slot = static_cast<int16_t>(o);
+      if (StepHolds(pre, s, b)) found = Search(pre, step + 1, b, first, found, limit, action_objects);
+    }
+    return found < limit;
+  };
+  if (s.generator >= 0) {
+    // Candidates are the true atoms of the generator literal: p(B ·) for the bound B.
+    const Literal& g = s.literals[static_cast<size_t>(s.generator)];
+    int first_arg = 0;
+    if (g.arity == 2) {
+      int idx[kMaxArity];
+      Literal head = g;
+      head.arity = 1;
+      if (!ResolveArgs(pre, head, b, idx)) {
+        slot = -1;
+        return found;
+      }
+      first_arg = idx[0];
+    }
+    pre.ForEachSuccessor(g.symbol, first_arg, try_object);
+  } else {
+    for (int o = 0; o < pre.num_objects(); ++o) {
+      if (!try_object(o)) break;
+    }
   }
   slot = -1;
   return found;

@@ -67,6 +67,9 @@ class ContextMatcher {
   struct Step {
     int var = -1;                       // the variable bound at this step (-1: the root)
     std::vector<Literal> literals;      // predicate literals decidable once `var` is bound
+    // A positive literal p(B var) (B bound earlier) or p(var) from `literals` whose true atoms
+    // give the candidates for `var` directly; -1 when there is none (then all objects).
+    int generator = -1;
   };
   bool BindAction(const Facts& pre, const GroundAtom& action, Binding& b) const;
   bool StepHolds(const Facts& pre, const Step& step, const Binding& b) const;

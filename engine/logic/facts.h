@@ -47,6 +47,16 @@ class Facts {
     const size_t k = Offset(s, idx);
     return t.defined.Test(k) ? &t.value[k] : nullptr;
   }
+  // Calls f(o) for every object index o such that s(first, o) holds (s a binary predicate),
+  // or s(o) holds (s unary, `first` ignored), in increasing order; f returns false to stop.
+  template <class F>
+  void ForEachSuccessor(SymbolId s, int first, F&& f) const {
+    const Table& t = tables_[s];
+    const size_t n = objects_.size();
+    const size_t begin = t.arity == 2 ? static_cast<size_t>(first) * n : 0;
+    t.truth.ForEachInRange(begin, begin + n, [&](size_t k) { return f(static_cast<int>(k - begin)); });
+  }
+
   // Queries by object ids; an atom over an object not in the state is false / undefined.
   bool Holds(const GroundAtom& atom) const;
   std::optional<double> Value(const GroundAtom& atom) const;
