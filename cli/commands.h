@@ -10,5 +10,6 @@ void AddCheckCommand(CLI::App& app);
 void AddLearnCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
+void AddExperimentCommand(CLI::App& app);
 
 }  // namespace rulelab::cli

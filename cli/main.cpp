@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   rulelab::cli::AddLearnCommand(app);
   rulelab::cli::AddEvaluateCommand(app);
   rulelab::cli::AddSimulateCommand(app);
+  rulelab::cli::AddExperimentCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -22,7 +22,11 @@ add_library(rulelab_engine
   learn/operators.cpp
   learn/search.cpp
   learn/learner.cpp
+  learn/reduction.cpp
   world/rules_world.cpp
+  world/world_spec.cpp
+  experiment/experiment.cpp
 )
 target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads)
+pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
+target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE PkgConfig::NAUTY)

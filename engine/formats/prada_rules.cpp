@@ -1,5 +1,6 @@
 #include "engine/formats/prada_rules.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/formats/prada_text.h"
@@ -188,7 +189,9 @@ Result<RuleSet> ParseRules(const Vocabulary& v, std::string_view text, const std
       if (std::fabs(rt.no_change + rt.rule.noise_probability - 1.0) > kProbabilitySumTolerance) {
         return Error::Parse(where + ": default rule probabilities do not sum to 1");
       }
-      out.default_noise_probability = rt.rule.noise_probability;
+      // Within the tolerance the noise may exceed 1 by rounding; keep it a probability, since
+      // the default rule is written back as 1 - noise and noise.
+      out.default_noise_probability = std::clamp(rt.rule.noise_probability, 0.0, 1.0);
       continue;
     }
     if (Status ok = ValidateRule(v, rt.rule, kProbabilitySumTolerance); !ok) {

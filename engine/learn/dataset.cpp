@@ -42,6 +42,15 @@ void Dataset::AddWeight(size_t i, double w) {
   total_weight_ += w;
   if (experiences_[i].changed()) changed_weight_ += w;
   ++epoch_;
+  weight_log_.push_back(static_cast<uint32_t>(i));
+}
+
+bool Dataset::WeightsChangedSince(uint64_t epoch, const Bitset& coverage) const {
+  for (uint64_t k = epoch; k < epoch_; ++k) {
+    const uint32_t i = weight_log_[k];
+    if (i < coverage.size() && coverage.Test(i)) return true;
+  }
+  return false;
 }
 
 const std::vector<uint32_t>& Dataset::WithAction(SymbolId a) const {

@@ -1,14 +1,16 @@
 // The learner's experience set: prepared experiences with weights, indexed by action symbol.
 //
 // Experiences are appended and never change, except that a reduction may raise an
-// experience's weight (a duplicate arrived). epoch() counts weight changes, so that cached
-// outcome fits know when to refit; cached coverage stays valid (pre-states never change).
+// experience's weight (a duplicate arrived). epoch() counts weight changes and a log records
+// which experience each one touched, so that a cached outcome fit refits only when an
+// experience it covers changed weight; cached coverage stays valid (pre-states never change).
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "engine/core/bitset.h"
 #include "engine/core/result.h"
 #include "engine/logic/score.h"
 
@@ -37,6 +39,9 @@ class Dataset {
   // (the constants the function operators try).
   const std::vector<double>& SeenValues(SymbolId f) const;
 
+  // Whether some experience in `coverage` changed weight after `epoch`.
+  bool WeightsChangedSince(uint64_t epoch, const Bitset& coverage) const;
+
   double total_weight() const { return total_weight_; }
   double changed_weight() const { return changed_weight_; }
   uint64_t epoch() const { return epoch_; }
@@ -49,6 +54,7 @@ class Dataset {
   double total_weight_ = 0;
   double changed_weight_ = 0;
   uint64_t epoch_ = 0;
+  std::vector<uint32_t> weight_log_;  // weight_log_[k]: the experience of the change to epoch k+1
 };
 
 }  // namespace rulelab::learn

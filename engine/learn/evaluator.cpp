@@ -178,6 +178,11 @@ EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Lite
 
 EvaluationPtr RuleEvaluator::Refresh(const EvaluationPtr& e) {
   if (e->scanned == data_.size() && e->epoch == data_.epoch()) return e;
+  if (e->scanned == data_.size() && !data_.WeightsChangedSince(e->epoch, e->coverage)) {
+    // Only experiences it does not cover changed weight: the fit still holds.
+    e->epoch = data_.epoch();
+    return e;
+  }
   // Cached entries are owned by the cache; update the one behind `e` in place when it is
   // ours, so every holder sees the same, current evaluation.
   auto it = cache_.find(ContextKey(e->rule));
@@ -189,9 +194,8 @@ EvaluationPtr RuleEvaluator::Refresh(const EvaluationPtr& e) {
   }
   const size_t before = ev->covered.size();
   Scan(*ev, ev->scanned, nullptr);
-  if (ev->covered.size() != before || ev->epoch != data_.epoch() || ev->covered.empty()) {
-    if (!ev->covered.empty()) FitOutcomes(*ev);
-  }
+  const bool reweighted = data_.WeightsChangedSince(ev->epoch, ev->coverage);
+  if ((ev->covered.size() != before || reweighted) && !ev->covered.empty()) FitOutcomes(*ev);
   ev->epoch = data_.epoch();
   return ev;
 }

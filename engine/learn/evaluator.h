@@ -43,7 +43,9 @@ struct RuleEvaluation {
   double unchanged_weight = 0;
   int penalty = 0;                           // PEN(r): context + outcome literals
   size_t scanned = 0;                        // experiences [0, scanned) have been examined
-  uint64_t epoch = 0;                        // the dataset epoch the outcomes were fitted at
+  // The dataset epoch up to which the fit is known to be current. Cache bookkeeping, not part
+  // of the evaluation's value: advancing it (when no covered weight changed) changes nothing.
+  mutable uint64_t epoch = 0;
 };
 
 using EvaluationPtr = std::shared_ptr<const RuleEvaluation>;

@@ -7,6 +7,18 @@
 
 namespace rulelab::learn {
 
+bool SearchContext::InFocus(const RuleEvaluation& r) const {
+  if (!focus) return true;
+  for (uint32_t i : *focus) {
+    if (data.at(i).action.symbol == r.rule.action.symbol) return true;
+  }
+  return false;
+}
+
+bool SearchContext::InFocus(uint32_t experience) const {
+  return !focus || std::find(focus->begin(), focus->end(), experience) != focus->end();
+}
+
 Hypothesis Candidate::Apply(const Hypothesis& h) const {
   Hypothesis base = drop >= 0 ? h.Without(static_cast<size_t>(drop)) : h;
   return add.empty() ? base : base.Integrate(add);
@@ -104,6 +116,7 @@ class ExplainExperiences : public SearchOperator {
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     std::set<std::string> proposed;
     for (uint32_t i : h.Unexplained(ctx.data)) {
+      if (!ctx.InFocus(i)) continue;
       Rule rule = MostSpecificRule(ctx.data, i, ctx.parameters);
       Normalize(rule);
       if (!proposed.insert(ContextKey(rule)).second) continue;
@@ -146,6 +159,7 @@ class DropContextLiterals : public SearchOperator {
   const char* name() const override { return "DropContextLiterals"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       for (size_t j = 0; j < r->rule.context.size(); ++j) {
         if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithoutLiteral(r->rule, j))) out.push_back({{ev}, -1});
       }
@@ -158,6 +172,7 @@ class DropReferences : public SearchOperator {
   const char* name() const override { return "DropReferences"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       for (int var : r->rule.DeicticReferences()) {
         if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithoutVariable(r->rule, var))) out.push_back({{ev}, -1});
       }
@@ -168,8 +183,10 @@ class DropReferences : public SearchOperator {
 class DropRules : public SearchOperator {
  public:
   const char* name() const override { return "DropRules"; }
-  void Propose(SearchContext&, const Hypothesis& h, std::vector<Candidate>& out) override {
-    for (size_t i = 0; i < h.size(); ++i) out.push_back({{}, static_cast<int>(i)});
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    for (size_t i = 0; i < h.size(); ++i) {
+      if (ctx.InFocus(*h.rules()[i])) out.push_back({{}, static_cast<int>(i)});
+    }
   }
 };
 
@@ -194,6 +211,7 @@ class SplitOnLiterals : public SearchOperator {
   const char* name() const override { return "SplitOnLiterals"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       ForEachAbsentPredicate(ctx.data.vocabulary(), r->rule, [&](const Literal& l) {
         if (Pointless(SplitCovered(ctx.data, *r, l))) return;
         EvaluationPtr yes = ctx.evaluator.Specialize(*r, l);
@@ -209,6 +227,7 @@ class AddLiterals : public SearchOperator {
   const char* name() const override { return "AddLiterals"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       ForEachAbsentPredicate(ctx.data.vocabulary(), r->rule, [&](const Literal& pos) {
         for (const Literal& l : {pos, Negated(pos)}) {
           if (Pointless(SplitCovered(ctx.data, *r, l))) continue;
@@ -225,6 +244,7 @@ class AddReferences : public SearchOperator {
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     const Vocabulary& v = ctx.data.vocabulary();
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       const int fresh = FreshVariable(r->rule);
       if (fresh < 0) continue;
       std::vector<int> vars = RuleVariables(r->rule);
@@ -276,6 +296,7 @@ class GeneralizeEquality : public SearchOperator {
   const char* name() const override { return "GeneralizeEquality"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       for (size_t j = 0; j < r->rule.context.size(); ++j) {
         const Literal& l = r->rule.context[j];
         if (l.relation != Relation::kEqual) continue;
@@ -294,6 +315,7 @@ class SplitOnEqualities : public SearchOperator {
   const char* name() const override { return "SplitOnEqualities"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       ForEachFunctionAtom(ctx.data.vocabulary(), r->rule, [&](SymbolId f, const std::vector<int>& vars) {
         if (ContextConstrains(r->rule, f, vars)) return;
         Candidate c;
@@ -313,6 +335,7 @@ class SplitOnInequalities : public SearchOperator {
   const char* name() const override { return "SplitOnInequalities"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       ForEachFunctionAtom(ctx.data.vocabulary(), r->rule, [&](SymbolId f, const std::vector<int>& vars) {
         if (ContextConstrains(r->rule, f, vars)) return;
         const auto& values = ctx.data.SeenValues(f);
@@ -334,6 +357,7 @@ class ChangeRange : public SearchOperator {
   const char* name() const override { return "ChangeRange"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       for (size_t j = 0; j < r->rule.context.size(); ++j) {
         const Literal& l = r->rule.context[j];
         if (!IsComparison(l.relation) || l.relation == Relation::kAnyValue) continue;
@@ -355,6 +379,7 @@ class MakeInterval : public SearchOperator {
   const char* name() const override { return "MakeInterval"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       for (const Literal& l : r->rule.context) {
         const bool upper = l.relation == Relation::kLessEqual || l.relation == Relation::kLess;
         const bool lower = l.relation == Relation::kGreaterEqual || l.relation == Relation::kGreater;
@@ -384,6 +409,7 @@ class AbstractEquality : public SearchOperator {
   const char* name() const override { return "AbstractEquality"; }
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       for (size_t j = 0; j < r->rule.context.size(); ++j) {
         const Literal& l = r->rule.context[j];
         if (l.relation != Relation::kEqual || !AllVariables(l)) continue;
@@ -400,6 +426,7 @@ class AddAbstractEquality : public SearchOperator {
   void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
     const Vocabulary& v = ctx.data.vocabulary();
     for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
       ForEachFunctionAtom(v, r->rule, [&](SymbolId f, const std::vector<int>& vars) {
         if (!v.at(f).is_primitive() || ContextConstrains(r->rule, f, vars)) return;
         // Only worth it when some covered experience changes this atom.

@@ -47,6 +47,12 @@ struct SearchContext {
   RuleEvaluator& evaluator;
   const ScoreParameters& score;
   const OperatorParameters& parameters;
+  // When set, a focused search (incremental learning): ExplainExperiences only explains these
+  // experiences, and the other operators only change rules of these experiences' actions.
+  const std::vector<uint32_t>* focus = nullptr;
+
+  bool InFocus(const RuleEvaluation& r) const;
+  bool InFocus(uint32_t experience) const;
 };
 
 struct Candidate {

@@ -1,0 +1,102 @@
+// rulelab experiment: the thesis's six-setting comparison (§5) from the command line.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "api/experiment_json.h"
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "engine/world/world_spec.h"
+
+namespace rulelab::cli {
+
+namespace {
+
+std::vector<std::string> SplitSettings(const std::string& list) {
+  if (list == "all") return learn::AllSettingNames();
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+void PrintSummary(const ExperimentResult& r) {
+  const auto summary = r.Summary();
+  const size_t last = static_cast<size_t>(r.spec.steps) - 1;
+  std::printf("\n%-22s %14s %14s %14s %10s %8s\n", "setting", "ms/step (mean)", "ms at last", "score at last",
+              "stored", "rules");
+  for (size_t s = 0; s < r.spec.settings.size(); ++s) {
+    double total = 0;
+    for (const auto& p : summary[s]) total += p.mean_seconds;
+    const SummaryPoint& p = summary[s][last];
+    std::printf("%-22s %14.3f %14.3f %9.2f ±%5.2f %10.1f %8.1f\n", r.spec.settings[s].c_str(),
+                1e3 * total / static_cast<double>(summary[s].size()), 1e3 * p.mean_seconds, p.mean_score, p.sd_score,
+                p.mean_stored, p.mean_rules);
+  }
+  std::printf("\n%d runs × %d steps × %zu settings in %.1f s\n", r.spec.runs, r.spec.steps, r.spec.settings.size(),
+              r.seconds);
+}
+
+}  // namespace
+
+void AddExperimentCommand(CLI::App& app) {
+  struct Options {
+    std::string world, settings = "all", out;
+    ExperimentSpec spec;
+  };
+  auto opt = std::make_shared<Options>();
+  opt->spec.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CLI::App* cmd = app.add_subcommand("experiment", "compare learner settings on the same random trajectories");
+  cmd->add_option("--world", opt->world, "rules:<symbols>,<rules>,<state> or rules:<dir>")->required();
+  cmd->add_option("--settings", opt->settings, "all, or a comma-separated list of settings")->capture_default_str();
+  cmd->add_option("--runs", opt->spec.runs, "runs (trajectories)")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--steps", opt->spec.steps, "steps per run")->capture_default_str()->check(CLI::Range(1, 10000000));
+  cmd->add_option("--seed", opt->spec.seed, "seed of the trajectories and learners")->capture_default_str();
+  cmd->add_option("--jobs", opt->spec.jobs, "runs learned in parallel")->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--alpha", opt->spec.learner.score.alpha, "penalty per rule literal")->capture_default_str();
+  cmd->add_option("--p-min", opt->spec.learner.score.p_min, "noise likelihood of a rule")->capture_default_str();
+  cmd->add_option("--p-min-default", opt->spec.learner.score.p_min_default, "noise likelihood of the default rule")
+      ->capture_default_str();
+  cmd->add_flag("!--unweighted", opt->spec.learner.weighted, "drop duplicates instead of counting them (the thesis)");
+  cmd->add_option("--out", opt->out, "directory for steps.csv and summary.json")->required();
+  cmd->callback([opt]() {
+    opt->spec.settings = SplitSettings(opt->settings);
+    OrExit(ValidateSpec(opt->spec));
+    const WorldFactory factory = OrExit(ParseWorldSpec(opt->world));
+    std::error_code ec;
+    std::filesystem::create_directories(opt->out, ec);
+    if (ec) throw Exit{kExitFailure, "cannot create '" + opt->out + "': " + ec.message()};
+    ExperimentProgress progress;
+    std::atomic<bool> done{false};
+    // A progress bar on a terminal, nothing otherwise.
+    std::thread bar;
+    if (isatty(STDERR_FILENO)) {
+      bar = std::thread([&]() {
+        while (!done.load()) {
+          const int k = progress.runs_done.load();
+          const int width = 40, filled = width * k / opt->spec.runs;
+          std::fprintf(stderr, "\r[%s%s] %d/%d runs", std::string(static_cast<size_t>(filled), '#').c_str(),
+                       std::string(static_cast<size_t>(width - filled), ' ').c_str(), k, opt->spec.runs);
+          std::fflush(stderr);
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        }
+        std::fprintf(stderr, "\r%*s\r", 60, "");
+      });
+    }
+    auto result = RunExperiment(opt->spec, factory, &progress);
+    done = true;
+    if (bar.joinable()) bar.join();
+    const ExperimentResult r = OrExit(std::move(result), kExitFailure);
+    WriteTextFile(opt->out + "/steps.csv", StepsCsv(r));
+    WriteTextFile(opt->out + "/summary.json", api::SummaryJson(r).dump(1) + "\n");
+    PrintSummary(r);
+  });
+}
+
+}  // namespace rulelab::cli

@@ -1,0 +1,178 @@
+#include "engine/experiment/experiment.h"
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace rulelab {
+
+uint64_t RunSeed(uint64_t seed, int run) {
+  // splitmix64 of (seed, run): runs get unrelated streams, and a run's seed does not depend on
+  // how many runs there are.
+  uint64_t z = seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(run) + 1;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+Status ValidateSpec(const ExperimentSpec& spec) {
+  if (spec.settings.empty()) return Error::InvalidArgument("no settings", "settings");
+  for (const auto& s : spec.settings) {
+    if (!learn::ParseSetting(s)) {
+      return Error::InvalidArgument("unknown setting '" + s +
+                                        "' (batch, incremental, batch+exact, batch+abstract, incremental+exact, "
+                                        "incremental+abstract)",
+                                    "settings");
+    }
+  }
+  if (spec.runs < 1) return Error::InvalidArgument("runs must be at least 1", "runs");
+  if (spec.steps < 1) return Error::InvalidArgument("steps must be at least 1", "steps");
+  if (spec.jobs < 1) return Error::InvalidArgument("jobs must be at least 1", "jobs");
+  return Status::Ok();
+}
+
+namespace {
+
+// One run: its trajectory, then every setting learning along it.
+Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFactory& make_world, int run,
+                                       const std::atomic<bool>* cancel) {
+  RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<World> world, make_world());
+  Rng rng(RunSeed(spec.seed, run));
+  std::vector<Experience> trajectory;
+  trajectory.reserve(static_cast<size_t>(spec.steps));
+  for (int t = 0; t < spec.steps; ++t) {
+    auto e = world->Step(world->RandomAction(rng), rng);
+    if (!e.ok()) return e.error().WithContext("run " + std::to_string(run) + ", step " + std::to_string(t + 1));
+    trajectory.push_back(std::move(e).value());
+  }
+  std::vector<StepRecord> records;
+  for (size_t s = 0; s < spec.settings.size(); ++s) {
+    learn::LearnerParameters p = spec.learner;
+    const auto setting = *learn::ParseSetting(spec.settings[s]);
+    p.mode = setting.first;
+    p.reduction = setting.second;
+    p.seed = RunSeed(spec.seed, run);
+    learn::Learner learner(world->vocabulary(), p);
+    for (int t = 0; t < spec.steps; ++t) {
+      if (cancel && cancel->load()) return records;
+      if (Status st = learner.Update(trajectory[static_cast<size_t>(t)]); !st.ok()) {
+        return st.error().WithContext("run " + std::to_string(run) + ", step " + std::to_string(t + 1));
+      }
+      StepRecord r;
+      r.setting = static_cast<int>(s);
+      r.run = run;
+      r.step = t + 1;
+      r.seconds = learner.statistics().seconds;
+      r.score = learner.score();
+      r.experiences_seen = learner.experiences_seen();
+      r.experiences_stored = learner.experiences_stored();
+      r.rules = learner.rules().rules.size();
+      records.push_back(r);
+    }
+  }
+  return records;
+}
+
+}  // namespace
+
+Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFactory& make_world,
+                                       ExperimentProgress* progress) {
+  RULELAB_RETURN_IF_ERROR(ValidateSpec(spec));
+  const auto t0 = std::chrono::steady_clock::now();
+  ExperimentResult result;
+  result.spec = spec;
+  std::vector<std::vector<StepRecord>> per_run(static_cast<size_t>(spec.runs));
+  std::atomic<int> next{0};
+  std::mutex error_mutex;
+  std::optional<Error> error;
+  const std::atomic<bool>* cancel = progress ? &progress->cancel : nullptr;
+  auto worker = [&]() {
+    while (true) {
+      const int run = next.fetch_add(1);
+      if (run >= spec.runs || (cancel && cancel->load())) return;
+      {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (error) return;
+      }
+      auto records = RunOne(spec, make_world, run, cancel);
+      if (!records.ok()) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = records.error();
+        return;
+      }
+      per_run[static_cast<size_t>(run)] = std::move(records).value();
+      if (progress) progress->runs_done.fetch_add(1);
+    }
+  };
+  const int jobs = std::min(spec.jobs, spec.runs);
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (error) return *error;
+  result.cancelled = cancel && cancel->load();
+  // Records ordered by setting, run, step, whatever order the runs finished in.
+  for (size_t s = 0; s < spec.settings.size(); ++s) {
+    for (const auto& run : per_run) {
+      for (const StepRecord& r : run) {
+        if (r.setting == static_cast<int>(s)) result.records.push_back(r);
+      }
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
+  const size_t settings = spec.settings.size();
+  const size_t steps = static_cast<size_t>(spec.steps);
+  struct Acc {
+    double n = 0, sec = 0, sec2 = 0, score = 0, score2 = 0, stored = 0, rules = 0;
+  };
+  std::vector<std::vector<Acc>> acc(settings, std::vector<Acc>(steps));
+  for (const StepRecord& r : records) {
+    Acc& a = acc[static_cast<size_t>(r.setting)][static_cast<size_t>(r.step - 1)];
+    a.n += 1;
+    a.sec += r.seconds;
+    a.sec2 += r.seconds * r.seconds;
+    a.score += r.score;
+    a.score2 += r.score * r.score;
+    a.stored += static_cast<double>(r.experiences_stored);
+    a.rules += static_cast<double>(r.rules);
+  }
+  auto sd = [](double sum, double sum2, double n) {
+    if (n < 2) return 0.0;
+    const double var = (sum2 - sum * sum / n) / (n - 1);
+    return var > 0 ? std::sqrt(var) : 0.0;
+  };
+  std::vector<std::vector<SummaryPoint>> out(settings, std::vector<SummaryPoint>(steps));
+  for (size_t s = 0; s < settings; ++s) {
+    for (size_t t = 0; t < steps; ++t) {
+      const Acc& a = acc[s][t];
+      if (a.n == 0) continue;
+      SummaryPoint& p = out[s][t];
+      p.mean_seconds = a.sec / a.n;
+      p.sd_seconds = sd(a.sec, a.sec2, a.n);
+      p.mean_score = a.score / a.n;
+      p.sd_score = sd(a.score, a.score2, a.n);
+      p.mean_stored = a.stored / a.n;
+      p.mean_rules = a.rules / a.n;
+    }
+  }
+  return out;
+}
+
+std::string StepsCsv(const ExperimentResult& r) {
+  std::string out = "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules\n";
+  char buf[256];
+  for (const StepRecord& s : r.records) {
+    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.9g,%.17g,%llu,%zu,%zu\n", r.spec.settings[static_cast<size_t>(s.setting)].c_str(),
+                  s.run, s.step, s.seconds, s.score, static_cast<unsigned long long>(s.experiences_seen),
+                  s.experiences_stored, s.rules);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace rulelab

@@ -1,0 +1,77 @@
+// The thesis's evaluation protocol (§5; DESIGN.md §7): random actions, N runs of T steps,
+// every setting learning after every step; learning time and score per step, mean and
+// standard deviation over runs. The runs' trajectories are generated once and fed to every
+// setting, so the comparison is paired.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/learn/learner.h"
+#include "engine/world/world.h"
+
+namespace rulelab {
+
+// Makes a fresh world for a run (worlds are stateful; each run starts from the initial state).
+using WorldFactory = std::function<Result<std::unique_ptr<World>>()>;
+
+struct ExperimentSpec {
+  std::vector<std::string> settings = learn::AllSettingNames();
+  int runs = 50;
+  int steps = 100;
+  uint64_t seed = 1;
+  int jobs = 1;                           // runs learned in parallel
+  learn::LearnerParameters learner;       // mode and reduction are set per setting
+};
+
+// One learning step of one setting in one run.
+struct StepRecord {
+  int setting = 0;      // index into ExperimentSpec::settings
+  int run = 0;
+  int step = 0;         // 1-based: experiences seen
+  double seconds = 0;   // learning time of this step
+  double score = 0;
+  uint64_t experiences_seen = 0;
+  size_t experiences_stored = 0;
+  size_t rules = 0;     // without the default rule
+};
+
+struct SummaryPoint {
+  double mean_seconds = 0, sd_seconds = 0;
+  double mean_score = 0, sd_score = 0;
+  double mean_stored = 0, mean_rules = 0;
+};
+
+struct ExperimentResult {
+  ExperimentSpec spec;
+  std::vector<StepRecord> records;  // ordered by setting, run, step
+  bool cancelled = false;
+  double seconds = 0;               // wall time of the whole experiment
+
+  // summary[setting][step - 1]
+  std::vector<std::vector<SummaryPoint>> Summary() const;
+};
+
+struct ExperimentProgress {
+  std::atomic<int> runs_done{0};
+  std::atomic<bool> cancel{false};  // set to stop early; the result is then partial
+};
+
+// The seed of run r's trajectory (and of its learners): a mix of the experiment's seed and r.
+uint64_t RunSeed(uint64_t seed, int run);
+
+// Validates the spec (known settings, positive sizes) before running.
+Status ValidateSpec(const ExperimentSpec& spec);
+
+// Runs the experiment. `progress` may be null. Fails when a world cannot be made or a step
+// fails (the error names the run and step).
+Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFactory& make_world,
+                                       ExperimentProgress* progress);
+
+// steps.csv: setting,run,step,seconds,score,experiences_seen,experiences_stored,rules
+std::string StepsCsv(const ExperimentResult& r);
+
+}  // namespace rulelab
