@@ -1,6 +1,8 @@
 #include "api/json_mapping.h"
 
+#include <cctype>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "engine/formats/prada_symbols.h"
@@ -155,7 +157,6 @@ Result<Vocabulary> VocabularyFromJson(const Json& j, const std::string& path) {
     list = &j["symbols"];
   }
   if (!list->is_array()) return Bad(base, "expected an array of symbols");
-  Vocabulary v;
   std::string text;
   for (size_t i = 0; i < list->size(); ++i) {
     const Json& s = (*list)[i];
@@ -179,7 +180,8 @@ Result<Vocabulary> VocabularyFromJson(const Json& j, const std::string& path) {
       RULELAB_ASSIGN_OR_RETURN(const Json* values, GetArray(s["values"], Member(p, "values")));
       line += " [";
       for (size_t k = 0; k < values->size(); ++k) {
-        RULELAB_ASSIGN_OR_RETURN(long long x, GetInteger((*values)[k], Index(Member(p, "values"), k), -1000000000, 1000000000));
+        RULELAB_ASSIGN_OR_RETURN(long long x, GetInteger((*values)[k], Index(Member(p, "values"), k),
+                                                       std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
         line += (k ? "," : "") + std::to_string(x);
       }
       line += "]";
@@ -190,15 +192,22 @@ Result<Vocabulary> VocabularyFromJson(const Json& j, const std::string& path) {
       line += " <-- " + def;
     }
     text += line + "\n";
-    // Parse incrementally so that the error names this symbol.
-    auto parsed = prada::ParseSymbols(text, p);
-    if (!parsed.ok()) {
-      Error e = parsed.error();
-      return Error(e.code(), e.message(), p);
-    }
-    v = std::move(parsed).value();
   }
-  return v;
+  // One parse of all the lines (parsing every prefix again would be quadratic in the number
+  // of symbols). Symbol i is line i + 1, so the line of an error names the symbol.
+  const std::string source = "symbols";
+  auto parsed = prada::ParseSymbols(text, source);
+  if (parsed.ok()) return std::move(parsed).value();
+  const Error& e = parsed.error();
+  std::string message = e.message();  // "symbols:<line>: ..." or "symbols:<line>:<column>: ..."
+  size_t end = source.size() + 1;
+  size_t line = 0;
+  while (end < message.size() && std::isdigit(static_cast<unsigned char>(message[end]))) {
+    line = line * 10 + static_cast<size_t>(message[end++] - '0');
+  }
+  if (message.rfind(source + ":", 0) != 0 || line == 0 || line > list->size()) return Error(e.code(), message, base);
+  const std::string p = Index(base, line - 1);
+  return Error(e.code(), p + message.substr(end), p);
 }
 
 // ---- atoms, states, experiences ------------------------------------------------------------

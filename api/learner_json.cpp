@@ -92,6 +92,7 @@ Json SaveLearner(const Vocabulary& v, const learn::LearnerState& s) {
           {"experiences", ToJson(v, s.experiences)},
           {"experiences_seen", s.experiences_seen},
           {"updates", s.updates},
+          {"searches", s.searches},
           {"last_restart_size", s.last_restart_size},
           {"rules", rules},
           {"rng", {s.rng[0], s.rng[1], s.rng[2], s.rng[3]}}};
@@ -100,12 +101,13 @@ Json SaveLearner(const Vocabulary& v, const learn::LearnerState& s) {
 Result<SavedLearner> LoadSavedLearner(const Json& j) {
   if (!j.is_object()) return Bad("", "expected an object");
   for (const char* k : {"format", "version", "symbols", "parameters", "experiences", "experiences_seen", "updates",
-                        "last_restart_size", "rules", "rng"}) {
+                        "searches", "last_restart_size", "rules", "rng"}) {
     if (!j.contains(k)) return Bad(k, "missing");
   }
   for (auto it = j.begin(); it != j.end(); ++it) {
-    static const std::set<std::string> kKnown = {"format", "version", "symbols", "parameters", "experiences",
-                                                 "experiences_seen", "updates", "last_restart_size", "rules", "rng"};
+    static const std::set<std::string> kKnown = {"format",     "version", "symbols",           "parameters",
+                                                 "experiences", "experiences_seen", "updates", "searches",
+                                                 "last_restart_size", "rules", "rng"};
     if (!kKnown.count(it.key())) return Bad(it.key(), "unknown member '" + it.key() + "'");
   }
   if (j["format"] != "rulelab-learner") return Bad("format", "not a saved rulelab learner");
@@ -121,6 +123,7 @@ Result<SavedLearner> LoadSavedLearner(const Json& j) {
   RULELAB_ASSIGN_OR_RETURN(s.experiences, ExperiencesFromJson(*out.vocabulary, j["experiences"], "experiences"));
   RULELAB_ASSIGN_OR_RETURN(s.experiences_seen, Unsigned(j["experiences_seen"], "experiences_seen", UINT64_MAX));
   RULELAB_ASSIGN_OR_RETURN(s.updates, Unsigned(j["updates"], "updates", UINT64_MAX));
+  RULELAB_ASSIGN_OR_RETURN(s.searches, Unsigned(j["searches"], "searches", UINT64_MAX));
   RULELAB_ASSIGN_OR_RETURN(s.last_restart_size, Unsigned(j["last_restart_size"], "last_restart_size", UINT64_MAX));
   const Json& rules = j["rules"];
   if (!rules.is_array()) return Bad("rules", "expected an array");

@@ -3,7 +3,7 @@
 //   parameters  {"mode":"incremental","reduction":"exact","weighted":true,"alpha":0.5,
 //                "p_min":1e-10,"p_min_default":1e-11,"max_steps":10000,"seed":1}
 //   saved learner {"format":"rulelab-learner","version":1,"symbols":[...],"parameters":{...},
-//                "experiences":[experience...],"experiences_seen":N,"updates":N,
+//                "experiences":[experience...],"experiences_seen":N,"updates":N,"searches":N,
 //                "last_restart_size":N,"rules":[rule...],"rng":[w0,w1,w2,w3]}
 // Numbers are written with enough digits to read back bit for bit; the generator's words
 // are unsigned 64-bit integers.

@@ -43,11 +43,16 @@ void Dataset::AddWeight(size_t i, double w) {
   if (experiences_[i].changed()) changed_weight_ += w;
   ++epoch_;
   weight_log_.push_back(static_cast<uint32_t>(i));
+  if (weight_log_.size() > 2 * kWeightLogWindow) {
+    weight_log_.erase(weight_log_.begin(), weight_log_.end() - static_cast<long>(kWeightLogWindow));
+    log_start_ = epoch_ - kWeightLogWindow;
+  }
 }
 
 bool Dataset::WeightsChangedSince(uint64_t epoch, const Bitset& coverage) const {
+  if (epoch < log_start_) return true;  // older than the log: assume so
   for (uint64_t k = epoch; k < epoch_; ++k) {
-    const uint32_t i = weight_log_[k];
+    const uint32_t i = weight_log_[static_cast<size_t>(k - log_start_)];
     if (i < coverage.size() && coverage.Test(i)) return true;
   }
   return false;

@@ -54,7 +54,12 @@ class Dataset {
   double total_weight_ = 0;
   double changed_weight_ = 0;
   uint64_t epoch_ = 0;
-  std::vector<uint32_t> weight_log_;  // weight_log_[k]: the experience of the change to epoch k+1
+  // The experiences of the last weight changes: weight_log_[k] changed at epoch
+  // log_start_ + k + 1. Bounded: an evaluation older than the log is refitted, which is safe
+  // (a fit is a function of its data) and keeps memory flat over long runs.
+  static constexpr size_t kWeightLogWindow = 4096;
+  std::vector<uint32_t> weight_log_;
+  uint64_t log_start_ = 0;
 };
 
 }  // namespace rulelab::learn

@@ -30,14 +30,19 @@ struct Objective {
     const int n = k + 1;
     grad.setZero(n);
     hess.setZero(n, n);
-    Eigen::VectorXd a(n);
+    // Each pattern touches only its own outcomes and the noise: accumulate those entries.
     for (const auto& g : patterns) {
-      a.setZero();
-      a[k] = c;
-      for (int o : g.outcomes) a[o] = 1;
-      const double s = a.dot(x);
-      grad.noalias() += (g.weight / s) * a;
-      hess.noalias() -= (g.weight / (s * s)) * a * a.transpose();
+      double s = c * x[k];
+      for (int o : g.outcomes) s += x[o];
+      const double w1 = g.weight / s, w2 = g.weight / (s * s);
+      for (int o : g.outcomes) {
+        grad[o] += w1;
+        for (int q : g.outcomes) hess(o, q) -= w2;
+        hess(o, k) -= w2 * c;
+        hess(k, o) -= w2 * c;
+      }
+      grad[k] += w1 * c;
+      hess(k, k) -= w2 * c * c;
     }
   }
 };

@@ -1,5 +1,7 @@
 #include "engine/learn/learner.h"
 
+#include <cmath>
+
 namespace rulelab::learn {
 
 namespace {
@@ -87,6 +89,7 @@ Status Learner::Fit(const std::vector<Experience>& experiences) {
   stored_ = std::move(stored);
   seen_ = experiences.size();
   updates_ = 0;
+  searches_ = 0;
   last_restart_size_ = data_->size();
   evaluator_ = std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_);
   BeginStatistics();
@@ -98,45 +101,59 @@ Status Learner::Fit(const std::vector<Experience>& experiences) {
   return Status::Ok();
 }
 
-Result<std::pair<size_t, bool>> Learner::Store(const Experience& experience) {
+Result<Learner::Stored> Learner::Store(const Experience& experience) {
   Experience e = experience;
   e.UnifyObjects();
   if (auto found = index_.Find(*vocabulary_, e)) {
-    if (!parameters_.weighted) return std::pair{*found, false};
+    if (!parameters_.weighted) return Stored{*found, false, false};
     data_->AddWeight(*found, e.weight);
     stored_[*found].weight += e.weight;
-    return std::pair{*found, true};
+    return Stored{*found, false, true};
   }
   RULELAB_RETURN_IF_ERROR(data_->Add(e));
   index_.InsertLastFound(data_->size() - 1);
   stored_.push_back(std::move(e));
-  return std::pair{data_->size() - 1, true};
+  return Stored{data_->size() - 1, true, true};
+}
+
+bool Learner::ExplainedByOutcome(size_t index) const {
+  const RuleEvaluation* covering = nullptr;
+  size_t position = 0;
+  for (const EvaluationPtr& r : hypothesis_.rules()) {
+    if (index >= r->coverage.size() || !r->coverage.Test(index)) continue;
+    if (covering) return false;  // two rules: the default rule takes it
+    covering = r.get();
+    for (position = 0; r->covered[position].index != index; ++position) {
+    }
+  }
+  return covering && !covering->noise_only[position];
 }
 
 Status Learner::Update(const Experience& experience) {
   const auto t0 = Clock::now();
-  RULELAB_ASSIGN_OR_RETURN(auto stored, Store(experience));
+  RULELAB_ASSIGN_OR_RETURN(Stored stored, Store(experience));
   ++seen_;
   ++updates_;
   BeginStatistics();
-  Relearn(stored.first, stored.second);
+  Relearn(stored);
   evaluator_->Trim(parameters_.max_cached_rules);
   EndStatistics(t0);
   return Status::Ok();
 }
 
-void Learner::Relearn(size_t changed, bool data_changed) {
+void Learner::Relearn(const Stored& stored) {
   if (parameters_.mode == LearningMode::kBatch) {
     // From scratch, reseeded: the result is a function of the data alone, so when a dropped
     // duplicate left the data as it was, the rules stay as they are.
-    if (!data_changed && updates_ > 1) return;
+    if (!stored.data_changed && updates_ > 1) return;
     rng_.Seed(parameters_.seed);
     hypothesis_ = SearchFrom(Hypothesis(), nullptr);
     statistics_.searched_from_scratch = true;
     return;
   }
-  if (!data_changed) return;
-  // Incremental: bring the rules up to date with the new data, then search from them.
+  if (!stored.data_changed) return;
+  // Incremental: bring the rules up to date with the new data, then search from them when
+  // the experience tells something the rules do not already say.
   std::vector<EvaluationPtr> refreshed;
   for (const EvaluationPtr& r : hypothesis_.rules()) {
     if (EvaluationPtr fresh = evaluator_->Refresh(r)) {
@@ -144,16 +161,20 @@ void Learner::Relearn(size_t changed, bool data_changed) {
     }
   }
   hypothesis_ = Hypothesis(std::move(refreshed));
-  const std::vector<uint32_t> focus = {static_cast<uint32_t>(changed)};
-  hypothesis_ = SearchFrom(std::move(hypothesis_), &focus);
-  const int interval = parameters_.incremental.full_search_interval;
-  if (interval > 0 && updates_ % static_cast<uint64_t>(interval) == 0) {
-    hypothesis_ = SearchFrom(std::move(hypothesis_), nullptr);
+  const double count = data_->weight(stored.index);
+  const bool power_of_two = std::exp2(std::round(std::log2(count))) == count;
+  if (stored.is_new || (power_of_two && !ExplainedByOutcome(stored.index))) {
+    const std::vector<uint32_t> focus = {static_cast<uint32_t>(stored.index)};
+    hypothesis_ = SearchFrom(std::move(hypothesis_), &focus);
+    ++searches_;
+    const int interval = parameters_.incremental.full_search_interval;
+    if (interval > 0 && searches_ % static_cast<uint64_t>(interval) == 0) {
+      hypothesis_ = SearchFrom(std::move(hypothesis_), nullptr);
+    }
   }
   const IncrementalParameters& inc = parameters_.incremental;
-  if (inc.restart_on_doubling && data_->size() >= inc.min_restart_size &&
-      data_->size() >= 2 * std::max<size_t>(last_restart_size_, 1)) {
-    last_restart_size_ = data_->size();
+  if (inc.restart_on_doubling && seen_ >= inc.min_restart_size && seen_ >= 2 * std::max<size_t>(last_restart_size_, 1)) {
+    last_restart_size_ = seen_;
     Hypothesis fresh = SearchFrom(Hypothesis(), nullptr);
     statistics_.searched_from_scratch = true;
     if (fresh.Score(*data_, parameters_.score) > hypothesis_.Score(*data_, parameters_.score)) {
@@ -168,6 +189,7 @@ LearnerState Learner::Save() const {
   s.experiences = stored_;
   s.experiences_seen = seen_;
   s.updates = updates_;
+  s.searches = searches_;
   s.last_restart_size = last_restart_size_;
   for (const EvaluationPtr& r : hypothesis_.rules()) s.rules.push_back(r->rule);
   s.rng = rng_.state();
@@ -200,6 +222,7 @@ Result<std::unique_ptr<Learner>> Learner::Restore(const Vocabulary& vocabulary, 
   learner->hypothesis_ = Hypothesis(std::move(rules));
   learner->seen_ = state.experiences_seen;
   learner->updates_ = state.updates;
+  learner->searches_ = state.searches;
   learner->last_restart_size_ = state.last_restart_size;
   learner->rng_.SetState(state.rng);
   return learner;

@@ -8,11 +8,15 @@
 //    Update equal those of Fit on the same experiences;
 //  - incremental (Algorithm 3): the search starts from the current rule set. The thesis's
 //    version fell behind batch because the old rule set biases the search; rulelab's
-//    (a) first runs a focused search: ExplainExperiences on the new experience and the other
+//    (a) searches only when the experience says something new: it was not stored before, or
+//        no outcome of its covering rule explains it and its count has just reached a power
+//        of two (more evidence may now pay for a rule). Any other duplicate only refits the
+//        probabilities of the rules covering it;
+//    (b) that search is focused: ExplainExperiences on the new experience and the other
 //        operators on the rules of its action;
-//    (b) every `full_search_interval` updates, searches with every operator on every rule;
-//    (c) whenever the stored experiences double, also searches from scratch and keeps the
-//        better of the two rule sets.
+//    (c) every `full_search_interval` such searches, one with every operator on every rule;
+//    (d) whenever the number of experiences seen doubles, also a search from scratch,
+//        keeping the better of the two rule sets.
 //  - reduction (reduction.h): exact or abstract duplicates of a stored experience add their
 //    weight to it (`weighted`, the default) or are dropped (the thesis's unweighted variant).
 //
@@ -36,9 +40,9 @@ namespace rulelab::learn {
 enum class LearningMode : uint8_t { kBatch, kIncremental };
 
 struct IncrementalParameters {
-  int full_search_interval = 10;  // updates between searches with every operator on every rule
-  bool restart_on_doubling = true;  // also search from scratch when the stored set doubles
-  size_t min_restart_size = 16;     // ... once it holds at least this many experiences
+  int full_search_interval = 10;  // focused searches between searches of every rule
+  bool restart_on_doubling = true;  // also search from scratch when the experiences seen double
+  size_t min_restart_size = 16;     // ... from this many on
 };
 
 struct LearnerParameters {
@@ -75,7 +79,8 @@ struct LearnerState {
   std::vector<Experience> experiences;  // as stored: reduced, with weights
   uint64_t experiences_seen = 0;        // before reduction
   uint64_t updates = 0;
-  size_t last_restart_size = 0;
+  uint64_t searches = 0;                // focused searches so far (incremental)
+  size_t last_restart_size = 0;       // experiences seen at the last search from scratch
   std::vector<Rule> rules;              // the current rules' actions and contexts, in order
   Rng::State rng{};
 };
@@ -112,13 +117,19 @@ class Learner {
   std::vector<Experience> StoredExperiences() const { return stored_; }
 
  private:
-  // Adds an experience to the store; returns the index it landed on and whether the data
-  // changed (a dropped duplicate changes nothing).
-  Result<std::pair<size_t, bool>> Store(const Experience& e);
+  // Adds an experience to the store: where it landed, whether it is new, whether the data
+  // changed at all (a dropped duplicate changes nothing).
+  struct Stored {
+    size_t index = 0;
+    bool is_new = false;
+    bool data_changed = false;
+  };
+  Result<Stored> Store(const Experience& e);
+  bool ExplainedByOutcome(size_t index) const;
   void BeginStatistics();
   void EndStatistics(Clock::time_point t0);
   Hypothesis SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus);
-  void Relearn(size_t changed_index, bool data_changed);
+  void Relearn(const Stored& stored);
 
   const Vocabulary* vocabulary_;
   LearnerParameters parameters_;
@@ -133,6 +144,7 @@ class Learner {
   PhaseProfile profile_;
   uint64_t seen_ = 0;
   uint64_t updates_ = 0;
+  uint64_t searches_ = 0;
   size_t last_restart_size_ = 0;
 };
 

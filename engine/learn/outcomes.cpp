@@ -80,21 +80,29 @@ class OutcomeSearch {
     int literals = 0;
   };
 
-  // The fitted objective of an outcome set (candidate ids).
+  // The fitted objective of an outcome set (candidate ids, at most 64).
   Evaluation Evaluate(const std::vector<int>& set) const {
-    // Group experiences by the set of outcomes (positions in `set`) explaining them.
-    std::map<std::vector<int>, double> groups;
-    std::vector<int> key;
+    // Group experiences by the set of outcomes (positions in `set`) explaining them, as bit
+    // masks: sort (mask, weight) pairs and merge runs.
+    std::vector<std::pair<uint64_t, double>> masks(covered_.size());
     for (size_t k = 0; k < covered_.size(); ++k) {
-      key.clear();
+      uint64_t mask = 0;
       for (size_t j = 0; j < set.size(); ++j) {
-        if (columns_[static_cast<size_t>(set[j])][k]) key.push_back(static_cast<int>(j));
+        if (columns_[static_cast<size_t>(set[j])][k]) mask |= uint64_t{1} << j;
       }
-      groups[key] += data_.weight(covered_[k].index);
+      masks[k] = {mask, data_.weight(covered_[k].index)};
     }
+    std::sort(masks.begin(), masks.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<ExplanationPattern> patterns;
-    patterns.reserve(groups.size());
-    for (auto& [outcomes, weight] : groups) patterns.push_back({outcomes, weight});
+    for (size_t k = 0; k < masks.size();) {
+      ExplanationPattern p;
+      const uint64_t mask = masks[k].first;
+      for (; k < masks.size() && masks[k].first == mask; ++k) p.weight += masks[k].second;
+      for (int j = 0; j < 64; ++j) {
+        if (mask >> j & 1) p.outcomes.push_back(j);
+      }
+      patterns.push_back(std::move(p));
+    }
     Evaluation ev;
     const auto t0 = std::chrono::steady_clock::now();
     ev.fit = FitProbabilities(static_cast<int>(set.size()), patterns, p_.p_min, p_.min_noise, p_.fit_tolerance);
@@ -172,10 +180,11 @@ OutcomeModel LearnOutcomes(const Rule& rule, const Dataset& data, const std::vec
     if (inserted) proposals.push_back({change, 0.0});
     proposals[it->second].second += e.weight;
   }
-  if (static_cast<int>(proposals.size()) > p.max_candidates) {
+  const size_t max_candidates = static_cast<size_t>(std::clamp(p.max_candidates, 1, 64));  // masks are 64 bits
+  if (proposals.size() > max_candidates) {
     std::stable_sort(proposals.begin(), proposals.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
-    proposals.resize(static_cast<size_t>(p.max_candidates));
+    proposals.resize(max_candidates);
   }
   std::vector<int> current;
   for (const auto& [literals, weight] : proposals) current.push_back(search.Candidate(literals));
