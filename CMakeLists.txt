@@ -31,6 +31,9 @@ find_package(PkgConfig REQUIRED)
 include(CTest)
 
 add_subdirectory(engine)
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
 add_subdirectory(api)
 add_subdirectory(cli)
 

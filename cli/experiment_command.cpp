@@ -11,7 +11,7 @@
 #include "api/experiment_json.h"
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "engine/world/world_spec.h"
+#include "api/world_spec.h"
 
 namespace rulelab::cli {
 
@@ -68,7 +68,7 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->callback([opt]() {
     opt->spec.settings = SplitSettings(opt->settings);
     OrExit(ValidateSpec(opt->spec));
-    const WorldFactory factory = OrExit(ParseWorldSpec(opt->world));
+    const WorldFactory factory = OrExit(api::ParseWorldSpec(opt->world));
     std::error_code ec;
     std::filesystem::create_directories(opt->out, ec);
     if (ec) throw Exit{kExitFailure, "cannot create '" + opt->out + "': " + ec.message()};

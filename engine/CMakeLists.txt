@@ -24,9 +24,13 @@ add_library(rulelab_engine
   learn/learner.cpp
   learn/reduction.cpp
   world/rules_world.cpp
-  world/world_spec.cpp
   experiment/experiment.cpp
 )
 target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
 target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE PkgConfig::NAUTY)
+
+# The Bullet desk world is a library of its own (it links Bullet; the core does not).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world/desk/CMakeLists.txt)
+  add_subdirectory(world/desk)
+endif()

@@ -57,7 +57,9 @@ TEST_F(LearnerUpdateTest, WeightedReductionLosesNothing) {
     double weight = 0;
     for (const auto& e : learner.StoredExperiences()) weight += e.weight;
     EXPECT_EQ(weight, static_cast<double>(trajectory_.size())) << name;
-    if (name.find('+') != std::string::npos) EXPECT_LT(learner.experiences_stored(), trajectory_.size()) << name;
+    if (name.find('+') != std::string::npos) {
+      EXPECT_LT(learner.experiences_stored(), trajectory_.size()) << name;
+    }
   }
 }
 
@@ -89,13 +91,22 @@ TEST_F(LearnerUpdateTest, BatchUpdateEqualsFitOnTheSameExperiences) {
   EXPECT_EQ(updated.score(), fitted.score());
 }
 
+// Mean over runs at step 100, as the experiment reports it: within 1% of batch.
 TEST_F(LearnerUpdateTest, IncrementalTracksBatch) {
-  Learner batch(v(), Setting("batch")), incremental(v(), Setting("incremental+exact"));
-  for (const auto& e : trajectory_) {
-    ASSERT_OK(batch.Update(e));
-    ASSERT_OK(incremental.Update(e));
+  double batch_total = 0, incremental_total = 0;
+  for (uint64_t run = 0; run < 8; ++run) {
+    RulesWorld w(world_);
+    Rng rng(100 + run);
+    Learner batch(v(), Setting("batch")), incremental(v(), Setting("incremental+exact"));
+    for (int t = 0; t < 100; ++t) {
+      const Experience e = w.Step(w.RandomAction(rng), rng).value();
+      ASSERT_OK(batch.Update(e));
+      ASSERT_OK(incremental.Update(e));
+    }
+    batch_total += batch.score();
+    incremental_total += incremental.score();
   }
-  EXPECT_GE(incremental.score(), batch.score() - 0.01 * std::fabs(batch.score()));
+  EXPECT_GE(incremental_total, batch_total - 0.01 * std::fabs(batch_total));
 }
 
 TEST_F(LearnerUpdateTest, ABadExperienceChangesNothing) {

@@ -77,7 +77,9 @@ TEST_F(RulesWorldTest, NoiseFlipsOneFluentOfTheActionsObjects) {
     bool involves = false;
     for (int k = 0; k < flipped.arity; ++k) involves = involves || flipped.args[static_cast<size_t>(k)] == a.args[0];
     EXPECT_TRUE(involves);
-    if (flipped.arity == 2) EXPECT_NE(flipped.args[0], flipped.args[1]);
+    if (flipped.arity == 2) {
+      EXPECT_NE(flipped.args[0], flipped.args[1]);
+    }
   }
 }
 

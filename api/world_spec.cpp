@@ -1,8 +1,8 @@
-#include "engine/world/world_spec.h"
+#include "api/world_spec.h"
 
 #include "engine/world/rules_world.h"
 
-namespace rulelab {
+namespace rulelab::api {
 
 namespace {
 
@@ -41,4 +41,4 @@ Result<WorldFactory> ParseWorldSpec(const std::string& spec) {
   return Error::InvalidArgument("unknown world kind '" + kind + "' (rules:...)", "world");
 }
 
-}  // namespace rulelab
+}  // namespace rulelab::api

@@ -1,15 +1,16 @@
 // Worlds named by a short spec string, as the CLI and the server take them:
 //   rules:<symbols>,<rules>,<state>   the rules world of a true rule set (rules_world.h)
 //   rules:<dir>                       the same with <dir>/symbols.dat, rules.dat, state.dat
+// It lives in api/ because some worlds are described by JSON files (desk scenarios).
 #pragma once
 
 #include <string>
 
 #include "engine/experiment/experiment.h"
 
-namespace rulelab {
+namespace rulelab::api {
 
 // Parses the spec and loads what it names once; the factory then makes fresh worlds from it.
 Result<WorldFactory> ParseWorldSpec(const std::string& spec);
 
-}  // namespace rulelab
+}  // namespace rulelab::api

@@ -1,0 +1,19 @@
+# Benchmark programs (Google Benchmark). Results, machine and commands: docs/benchmarks.md.
+add_executable(bench_core bench_core.cpp)
+target_link_libraries(bench_core PRIVATE rulelab_engine benchmark::benchmark_main)
+target_compile_definitions(bench_core PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_learn bench_learn.cpp)
+target_link_libraries(bench_learn PRIVATE rulelab_engine benchmark::benchmark_main)
+target_compile_definitions(bench_learn PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A plain program, not Google Benchmark: one long run, figures at checkpoints.
+add_executable(long_run long_run.cpp)
+target_link_libraries(long_run PRIVATE rulelab_engine)
+
+# Benchmarks of the desk world and the renderer, when they exist.
+foreach(dir desk render server)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
