@@ -1,0 +1,47 @@
+# Command-line tests: run the built `rulelab` on the reference data and on broken files, and
+# check exit codes and output through run_cli.cmake.
+set(data ${PROJECT_SOURCE_DIR}/data/libprada)
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# rulelab_cli_test(NAME <name> EXIT <code> MATCH <regex> [STREAM stderr] ARGS <arg>...)
+function(rulelab_cli_test)
+  cmake_parse_arguments(T "" "NAME;EXIT;MATCH;STREAM" "ARGS" ${ARGN})
+  if(NOT T_STREAM)
+    set(T_STREAM stdout)
+  endif()
+  list(JOIN T_ARGS "|" joined)
+  add_test(NAME cli.${T_NAME}
+           COMMAND ${CMAKE_COMMAND} -DRULELAB=$<TARGET_FILE:rulelab> "-DARGS=${joined}" -DEXPECT_EXIT=${T_EXIT}
+                   "-DEXPECT_OUTPUT=${T_MATCH}" -DEXPECT_STREAM=${T_STREAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+endfunction()
+
+rulelab_cli_test(NAME score_desktop_json EXIT 0
+  MATCH "\"penalty\":5\\.0,.*\"score\":-108\\.31685954593848[,}]"
+  ARGS score --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat
+       --rules ${data}/desktop/libprada_learned_rules.dat --json)
+rulelab_cli_test(NAME score_scale_json EXIT 0
+  MATCH "\"log_likelihood\":-440\\.36656704247264,.*\"penalty\":45\\.0,.*\"score\":-485\\.36656704247264[,}]"
+  ARGS score --symbols ${data}/scale/scaleSymbols.dat --data ${data}/scale/scaleSamples.dat
+       --rules ${data}/scale/libprada_learned_rules.dat --p-min 1e-8 --p-min-default 1e-9 --json)
+rulelab_cli_test(NAME score_desktop_text EXIT 0
+  MATCH "score +-108\\.31685954593848\n"
+  ARGS score --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat
+       --rules ${data}/desktop/libprada_learned_rules.dat)
+rulelab_cli_test(NAME check_desktop_json EXIT 0
+  MATCH "\"derived_mismatches\":0[,}].*\"transitions\":29[,}]"
+  ARGS check --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat --json)
+rulelab_cli_test(NAME check_scale_json EXIT 0
+  MATCH "\"derived_mismatches\":0[,}].*\"transitions\":160[,}]"
+  ARGS check --symbols ${data}/scale/scaleSymbols.dat --data ${data}/scale/scaleSamples.dat --json)
+rulelab_cli_test(NAME check_bad_data EXIT 2 STREAM stderr
+  MATCH "bad_data\\.dat:4:[0-9]+: unknown symbol 'flying'"
+  ARGS check --symbols ${data}/desktop/symbols.dat --data ${bad}/bad_data.dat)
+rulelab_cli_test(NAME score_bad_rules EXIT 2 STREAM stderr
+  MATCH "bad_rules\\.dat:6:[0-9]+: bad outcome probability '1\\.5'"
+  ARGS score --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat --rules ${bad}/bad_rules.dat)
+rulelab_cli_test(NAME score_missing_file EXIT 2 STREAM stderr
+  MATCH "cannot open '[^']*no_such_file\\.dat'"
+  ARGS score --symbols ${bad}/no_such_file.dat --data ${data}/desktop/data.dat --rules ${bad}/bad_rules.dat)
+rulelab_cli_test(NAME missing_option EXIT 2 STREAM stderr
+  MATCH "--rules"
+  ARGS score --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat)

@@ -1,0 +1,34 @@
+# libFuzzer targets for rulelab's input parsers (clang only). The top level adds this
+# directory when RULELAB_BUILD_FUZZERS=ON, after engine/ and api/:
+#
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DRULELAB_BUILD_FUZZERS=ON \
+#       -DRULELAB_BUILD_TESTS=OFF -DRULELAB_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+#   tests/fuzz/run.sh 60        # builds if needed, runs every target for 60 s
+#
+# The targets link the ordinary engine and api libraries; in this build those libraries are
+# themselves compiled with coverage instrumentation and ASan + UBSan, so that the fuzzer sees
+# (and the sanitizers check) the parsing code, not just the thin entry points.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "The fuzz targets need clang (libFuzzer): configure with CC=clang CXX=clang++.")
+endif()
+
+set(rulelab_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+foreach(lib rulelab_engine rulelab_api)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${rulelab_fuzz_sanitizers})
+  target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
+endforeach()
+
+# rulelab_fuzzer(<name>): tests/fuzz/<name>.cpp, with LLVMFuzzerTestOneInput.
+function(rulelab_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${rulelab_fuzz_sanitizers})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE rulelab_api rulelab_engine)
+  target_compile_definitions(${name} PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+rulelab_fuzzer(fuzz_symbols)
+rulelab_fuzzer(fuzz_experiences)
+rulelab_fuzzer(fuzz_rules)
+rulelab_fuzzer(fuzz_json_rules)
+add_custom_target(rulelab_fuzzers DEPENDS fuzz_symbols fuzz_experiences fuzz_rules fuzz_json_rules)
