@@ -35,6 +35,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(api)
+add_subdirectory(server)
 add_subdirectory(cli)
 
 if(RULELAB_BUILD_TESTS)

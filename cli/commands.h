@@ -11,5 +11,6 @@ void AddLearnCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
+void AddServeCommand(CLI::App& app);
 
 }  // namespace rulelab::cli

@@ -102,7 +102,10 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         return;
       }
       per_run[static_cast<size_t>(run)] = std::move(records).value();
-      if (progress) progress->runs_done.fetch_add(1);
+      if (progress) {
+        const int done = progress->runs_done.fetch_add(1) + 1;
+        if (progress->on_run) progress->on_run(done);
+      }
     }
   };
   const int jobs = std::min(spec.jobs, spec.runs);

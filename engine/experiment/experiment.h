@@ -58,6 +58,8 @@ struct ExperimentResult {
 struct ExperimentProgress {
   std::atomic<int> runs_done{0};
   std::atomic<bool> cancel{false};  // set to stop early; the result is then partial
+  // Called after each run, from the thread that ran it, with the runs done so far.
+  std::function<void(int)> on_run;
 };
 
 // The seed of run r's trajectory (and of its learners): a mix of the experiment's seed and r.

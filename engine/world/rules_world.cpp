@@ -41,23 +41,41 @@ std::optional<NoiseModel> ParseNoiseModel(const std::string& name) {
   return std::nullopt;
 }
 
-Result<RulesWorldDescription> LoadRulesWorld(const std::string& symbols, const std::string& rules,
-                                             const std::string& state) {
+namespace {
+
+// The three texts with the names their error locations use.
+Result<RulesWorldDescription> ParseTexts(const std::string& symbols, const std::string& symbols_name,
+                                         const std::string& rules, const std::string& rules_name,
+                                         const std::string& state, const std::string& state_name) {
   RulesWorldDescription d;
-  RULELAB_ASSIGN_OR_RETURN(Vocabulary v, prada::ReadSymbols(symbols));
+  RULELAB_ASSIGN_OR_RETURN(Vocabulary v, prada::ParseSymbols(symbols, symbols_name));
   d.vocabulary = std::make_shared<const Vocabulary>(std::move(v));
-  RULELAB_ASSIGN_OR_RETURN(d.rules, prada::ReadRules(*d.vocabulary, rules));
-  RULELAB_ASSIGN_OR_RETURN(std::string text, prada::ReadFile(state));
-  const auto lines = prada::SplitLines(text);
+  RULELAB_ASSIGN_OR_RETURN(d.rules, prada::ParseRules(*d.vocabulary, rules, rules_name));
+  const auto lines = prada::SplitLines(state);
   for (size_t i = 0; i < lines.size(); ++i) {
     const size_t first = lines[i].find_first_not_of(" \t");
     if (first == std::string_view::npos || lines[i][first] == '#') continue;
     RULELAB_ASSIGN_OR_RETURN(prada::StateLine line,
-                             prada::ParseStateLine(*d.vocabulary, lines[i], prada::Where(state, i)));
+                             prada::ParseStateLine(*d.vocabulary, lines[i], prada::Where(state_name, i)));
     d.initial = std::move(line.state);
     return d;
   }
-  return Error::Parse(state + ": no state line");
+  return Error::Parse(state_name + ": no state line");
+}
+
+}  // namespace
+
+Result<RulesWorldDescription> ParseRulesWorld(const std::string& symbols, const std::string& rules,
+                                              const std::string& state, const std::string& source) {
+  return ParseTexts(symbols, source + ".symbols", rules, source + ".rules", state, source + ".state");
+}
+
+Result<RulesWorldDescription> LoadRulesWorld(const std::string& symbols, const std::string& rules,
+                                             const std::string& state) {
+  RULELAB_ASSIGN_OR_RETURN(std::string symbols_text, prada::ReadFile(symbols));
+  RULELAB_ASSIGN_OR_RETURN(std::string rules_text, prada::ReadFile(rules));
+  RULELAB_ASSIGN_OR_RETURN(std::string state_text, prada::ReadFile(state));
+  return ParseTexts(symbols_text, symbols, rules_text, rules, state_text, state);
 }
 
 RulesWorld::RulesWorld(RulesWorldDescription description)

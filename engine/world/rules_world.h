@@ -37,6 +37,9 @@ struct RulesWorldDescription {
 // line). Fails naming the file and line of the first problem.
 Result<RulesWorldDescription> LoadRulesWorld(const std::string& symbols, const std::string& rules,
                                              const std::string& state);
+// The same from the files' texts; `source` prefixes error locations ("upload" → "upload.rules:3").
+Result<RulesWorldDescription> ParseRulesWorld(const std::string& symbols, const std::string& rules,
+                                              const std::string& state, const std::string& source);
 
 class RulesWorld : public World {
  public:

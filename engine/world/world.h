@@ -7,12 +7,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/core/result.h"
 #include "engine/core/rng.h"
 #include "engine/logic/state.h"
+#include "engine/world/scene.h"
 
 namespace rulelab {
 
@@ -31,6 +33,12 @@ class World {
   // Carries out `action` and returns the experience (state before, action, state after).
   // Fails, changing nothing, when the action names an object or symbol the world does not have.
   virtual Result<Experience> Step(const GroundAtom& action, Rng& rng) = 0;
+
+  // The world's plain-data scene for a renderer; nullopt for worlds without geometry.
+  virtual std::optional<Scene> SceneNow() const { return std::nullopt; }
+  // The scenes of the last action as it played out (about ten per simulated second), for a
+  // replay; empty for worlds without geometry.
+  virtual std::vector<Scene> ReplayFrames() const { return {}; }
 };
 
 }  // namespace rulelab

@@ -1,0 +1,68 @@
+#include "server/metrics.h"
+
+#include <cstdio>
+
+namespace rulelab::server {
+
+void Metrics::Request(const std::string& route, const std::string& method, int status, double seconds) {
+  std::lock_guard<std::mutex> lock(mu_);
+  ++requests_[{route, method, status}];
+  Histogram& h = latency_[route];
+  for (size_t i = 0; i < kBuckets.size(); ++i) {
+    if (seconds <= kBuckets[i]) ++h.counts[i];
+  }
+  ++h.count;
+  h.sum += seconds;
+}
+
+void Metrics::Step(double learn_seconds) {
+  std::lock_guard<std::mutex> lock(mu_);
+  ++steps_;
+  learn_seconds_ += learn_seconds;
+}
+
+std::string Metrics::Exposition(size_t sessions, size_t experiments_running, size_t event_subscribers) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  std::string out;
+  char buf[512];
+  out += "# HELP rulelab_http_requests_total HTTP requests by route, method and status.\n";
+  out += "# TYPE rulelab_http_requests_total counter\n";
+  for (const auto& [key, n] : requests_) {
+    const auto& [route, method, status] = key;
+    std::snprintf(buf, sizeof buf, "rulelab_http_requests_total{route=\"%s\",method=\"%s\",status=\"%d\"} %llu\n",
+                  route.c_str(), method.c_str(), status, static_cast<unsigned long long>(n));
+    out += buf;
+  }
+  out += "# HELP rulelab_http_request_duration_seconds HTTP request latency by route.\n";
+  out += "# TYPE rulelab_http_request_duration_seconds histogram\n";
+  for (const auto& [route, h] : latency_) {
+    for (size_t i = 0; i < kBuckets.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "rulelab_http_request_duration_seconds_bucket{route=\"%s\",le=\"%g\"} %llu\n",
+                    route.c_str(), kBuckets[i], static_cast<unsigned long long>(h.counts[i]));
+      out += buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "rulelab_http_request_duration_seconds_bucket{route=\"%s\",le=\"+Inf\"} %llu\n"
+                  "rulelab_http_request_duration_seconds_sum{route=\"%s\"} %.9g\n"
+                  "rulelab_http_request_duration_seconds_count{route=\"%s\"} %llu\n",
+                  route.c_str(), static_cast<unsigned long long>(h.count), route.c_str(), h.sum, route.c_str(),
+                  static_cast<unsigned long long>(h.count));
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "# HELP rulelab_sessions Sessions held by the server.\n# TYPE rulelab_sessions gauge\nrulelab_sessions %zu\n"
+                "# HELP rulelab_steps_total Steps taken by all sessions.\n# TYPE rulelab_steps_total counter\n"
+                "rulelab_steps_total %llu\n"
+                "# HELP rulelab_learn_seconds_total Time spent learning.\n# TYPE rulelab_learn_seconds_total counter\n"
+                "rulelab_learn_seconds_total %.9g\n"
+                "# HELP rulelab_experiments_running Experiments in progress.\n# TYPE rulelab_experiments_running gauge\n"
+                "rulelab_experiments_running %zu\n"
+                "# HELP rulelab_event_subscribers Open event streams.\n# TYPE rulelab_event_subscribers gauge\n"
+                "rulelab_event_subscribers %zu\n",
+                sessions, static_cast<unsigned long long>(steps_), learn_seconds_, experiments_running,
+                event_subscribers);
+  out += buf;
+  return out;
+}
+
+}  // namespace rulelab::server

@@ -1,0 +1,136 @@
+// A session: a world (or uploaded data), a learner, and the history of their steps.
+//
+// Threading: one step runs at a time (the caller holds the session's step slot, see
+// TryBeginStep); the stepping thread alone touches the world, the learner and the generators.
+// What readers see (history, experiences, state, rules, scene) is published under a short
+// lock at the end of each step, so a GET never waits for a step to finish.
+//
+// Persistence: every step is appended to the Store in one transaction before it is
+// published; every `snapshot_interval` steps the learner's whole state goes with it. A
+// session is rebuilt after a restart by Restore(): the world replays the stored actions
+// (it is deterministic), the learner restores its last snapshot and updates on the steps
+// after it, and the random agent's generator takes its stored state. It then continues
+// exactly as if the server had never stopped.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "api/session_json.h"
+#include "engine/learn/learner.h"
+#include "engine/world/world.h"
+#include "server/store.h"
+
+namespace rulelab::server {
+
+struct ServerLimits {
+  size_t max_sessions = 200;
+  size_t max_objects = 64;              // objects in a session's world
+  int max_steps_per_request = 10000;
+  int max_image_width = 1920, max_image_height = 1080;
+  size_t max_body_bytes = 8u << 20;     // 8 MiB
+  size_t max_experiments = 100;
+  int snapshot_interval = 25;           // steps between stored learner snapshots
+};
+
+// One step as the history shows it.
+struct HistoryRecord {
+  int64_t step = 0;
+  std::string action;          // e.g. "grab(61)"
+  double learn_seconds = 0;
+  double step_seconds = 0;     // world and learning together
+  double score = 0;
+  uint64_t experiences_seen = 0;
+  size_t experiences_stored = 0;
+  size_t rules = 0;            // without the default rule
+  std::vector<int> changed_rules;  // indices (in the new rule set) of rules that are new
+  bool state_changed = false;
+};
+api::Json ToJson(const HistoryRecord& r);
+Result<HistoryRecord> HistoryRecordFromJson(const api::Json& j);
+
+struct SessionEnvironment {
+  Store* store = nullptr;
+  ServerLimits limits;
+  std::string data_dir;        // holds worlds/ and scenarios/
+};
+
+class Session {
+ public:
+  // Builds the world (or loads the data) and a fresh learner. Fails, naming the field, when
+  // the request does not describe a usable world.
+  static Result<std::unique_ptr<Session>> Create(std::string id, const api::SessionRequest& request,
+                                                 double created, const SessionEnvironment& env);
+  // Rebuilds the session's state from its stored steps (see the header comment).
+  Status Restore(const std::vector<StoredStep>& steps, const std::optional<std::pair<int64_t, std::string>>& snapshot);
+
+  const std::string& id() const { return id_; }
+  const api::SessionRequest& request() const { return request_; }
+  double created() const { return created_; }
+  bool has_world() const { return world_ != nullptr; }
+  const Vocabulary& vocabulary() const { return *vocabulary_; }
+
+  // The step slot: at most one step job per session. TryBeginStep is false when taken.
+  bool TryBeginStep() { return !busy_.exchange(true); }
+  void EndStep() { busy_ = false; }
+  bool busy() const { return busy_.load(); }
+
+  // Parses and checks an action against the current world without changing anything.
+  Result<GroundAtom> ParseAction(const std::string& text) const;
+  // REQUIRES: the step slot. One step: the given action, or a random one (or, for data
+  // sessions, the next uploaded experience). Persists, then publishes. On an error nothing
+  // changed, except that a failure to persist marks the session failed.
+  Result<HistoryRecord> Step(const std::optional<GroundAtom>& action);
+  // Steps still available (data sessions: uploaded experiences not yet fed; else unlimited).
+  std::optional<size_t> StepsLeft() const;
+  bool failed() const { return failed_.load(); }
+
+  // Published views (thread-safe copies).
+  std::vector<HistoryRecord> History() const;
+  size_t NumExperiences() const;
+  std::vector<Experience> Experiences(size_t offset, size_t limit) const;
+  State CurrentState() const;
+  RuleSet Rules() const;
+  std::vector<GroundAtom> Actions() const;  // the valid actions now (none for data sessions)
+  std::optional<Scene> CurrentScene() const;
+  std::vector<Scene> LastActionFrames() const;
+  int64_t steps() const;
+
+ private:
+  Session() = default;
+  HistoryRecord Learn(const Experience& e, const std::string& action_text, double world_seconds);
+  Status Persist(const HistoryRecord& r, const Experience& e);
+  void Publish(const HistoryRecord& r, Experience e);
+
+  std::string id_;
+  api::SessionRequest request_;
+  double created_ = 0;
+  SessionEnvironment env_;
+
+  // Owned by the stepping thread.
+  std::shared_ptr<const Vocabulary> vocabulary_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<learn::Learner> learner_;
+  Rng agent_rng_;
+  Rng world_rng_;
+  std::vector<Experience> data_;  // data sessions: the uploaded experiences
+  size_t data_next_ = 0;
+  std::atomic<bool> busy_{false};
+  std::atomic<bool> failed_{false};
+
+  // Published, guarded by mu_.
+  mutable std::mutex mu_;
+  std::vector<HistoryRecord> history_;
+  std::vector<Experience> experiences_;
+  State state_;
+  RuleSet rules_;
+  std::vector<GroundAtom> actions_;
+  std::optional<Scene> scene_;
+  std::vector<Scene> frames_;
+};
+
+}  // namespace rulelab::server
