@@ -12,7 +12,7 @@ packages=(
 )
 # Extras for the test suite: the fuzzers (clang + libFuzzer runtime) and the browser tests.
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(clang libclang-rt-14-dev chromium nodejs npm)
+  packages+=(clang libclang-rt-14-dev chromium nodejs npm python3 python3-yaml python3-jsonschema)
 fi
 
 missing=()

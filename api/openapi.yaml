@@ -1,0 +1,648 @@
+openapi: 3.0.3
+info:
+  title: rulelab
+  version: 0.1.0
+  description: |
+    Sessions in which an agent acts in a world (the Bullet desk world, a rules world, or
+    uploaded data) while a learner after Pasula, Zettlemoyer & Kaelbling (2007) turns each
+    experience into noisy deictic rules; and experiments comparing the thesis's six learner
+    settings. Errors are always `{"error":{"code","message","field"}}`: 400 malformed JSON,
+    wrong types or unknown members; 401 missing token; 404 unknown resource; 409 busy or at a
+    limit; 413 body too large; 422 meaningful but impossible (an action on an object that does
+    not exist). A rejected request changes nothing. With `--token`, every POST and DELETE needs
+    `Authorization: Bearer <token>`.
+servers:
+  - url: /
+paths:
+  /api/v1/health:
+    get:
+      summary: Liveness and the number of sessions.
+      responses:
+        "200":
+          description: The server is up.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status, sessions, version]
+                properties:
+                  status: {type: string, enum: [ok]}
+                  sessions: {type: integer, minimum: 0}
+                  version: {type: string}
+  /api/v1/openapi.yaml:
+    get:
+      summary: This contract.
+      responses:
+        "200":
+          description: The OpenAPI document.
+          content:
+            application/yaml:
+              schema: {type: string}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /metrics:
+    get:
+      summary: Prometheus metrics (text exposition format).
+      description: Requests by route and status, latencies, sessions, steps, learning time, experiments, event streams.
+      responses:
+        "200":
+          description: Metrics.
+          content:
+            text/plain:
+              schema: {type: string}
+  /api/v1/sessions:
+    get:
+      summary: Every session.
+      responses:
+        "200":
+          description: The sessions, oldest first.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [sessions]
+                properties:
+                  sessions:
+                    type: array
+                    items: {$ref: "#/components/schemas/Session"}
+    post:
+      summary: Create a session.
+      description: An empty body `{}` gives the desk world's thesis scenario, incremental learning with exact reduction, and seed 1.
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/SessionRequest"}
+      responses:
+        "201":
+          description: Created; `Location` names it.
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Session"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "413": {$ref: "#/components/responses/TooLarge"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/sessions/{id}:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    get:
+      summary: One session, with its last step.
+      responses:
+        "200":
+          description: The session.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Session"}
+        "404": {$ref: "#/components/responses/NotFound"}
+    delete:
+      summary: Delete a session and everything stored for it.
+      responses:
+        "204": {description: Deleted.}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
+  /api/v1/sessions/{id}/steps:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    post:
+      summary: Take one named action, or N random ones; learning runs after each.
+      description: |
+        `{"action":"grab(61)"}` or `{}` (one random action) answer 200 with the step when it is
+        done. `{"count":N}` with N > 1 answers 202 at once with a job to follow
+        (`GET /api/v1/jobs/{id}`, or the session's events). A data session feeds its next
+        uploaded experiences instead of acting.
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                action: {type: string, example: "grab(61)"}
+                count: {type: integer, minimum: 1}
+      responses:
+        "200":
+          description: The step was taken.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [step]
+                properties:
+                  step: {$ref: "#/components/schemas/HistoryRecord"}
+        "202":
+          description: Steps are being taken.
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [job]
+                properties:
+                  job: {$ref: "#/components/schemas/Job"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/sessions/{id}/state:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: format, in: query, schema: {type: string, enum: [json, prada], default: json}}
+    get:
+      summary: The world's current relational state, with its derived facts.
+      responses:
+        "200":
+          description: The state (JSON), or one state line in libPRADA's syntax (`format=prada`).
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [step, state, derived, text]
+                properties:
+                  step: {type: integer}
+                  state: {$ref: "#/components/schemas/State"}
+                  derived:
+                    type: array
+                    items: {$ref: "#/components/schemas/Fact"}
+                  text: {type: string}
+            text/plain:
+              schema: {type: string}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/rules:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: format, in: query, schema: {type: string, enum: [json, prada, text], default: json}}
+    get:
+      summary: The learned rule set.
+      description: JSON; a libPRADA rules file (`format=prada`); or the thesis's notation (`format=text`).
+      responses:
+        "200":
+          description: The rules.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [step, rules, default_rule, changed, text]
+                properties:
+                  step: {type: integer}
+                  rules:
+                    type: array
+                    items: {$ref: "#/components/schemas/Rule"}
+                  default_rule: {$ref: "#/components/schemas/DefaultRule"}
+                  changed:
+                    description: Indices of the rules that are new in the last step.
+                    type: array
+                    items: {type: integer}
+                  text:
+                    description: Each rule in the thesis's notation.
+                    type: array
+                    items: {type: string}
+            text/plain:
+              schema: {type: string}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/history:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: format, in: query, schema: {type: string, enum: [json, csv], default: json}}
+    get:
+      summary: Per step, the score, learning time, experiences seen and stored, and rules.
+      responses:
+        "200":
+          description: The history.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [history]
+                properties:
+                  history:
+                    type: array
+                    items: {$ref: "#/components/schemas/HistoryRecord"}
+            text/csv:
+              schema: {type: string}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/experiences:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
+      - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 10000, default: 100}}
+      - {name: format, in: query, schema: {type: string, enum: [json, prada], default: json}}
+    get:
+      summary: The experiences seen, in order, a page at a time.
+      responses:
+        "200":
+          description: One page (JSON), or the page as a libPRADA experience file (`format=prada`).
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [total, offset, limit, experiences]
+                properties:
+                  total: {type: integer}
+                  offset: {type: integer}
+                  limit: {type: integer}
+                  experiences:
+                    type: array
+                    items: {$ref: "#/components/schemas/Experience"}
+            text/plain:
+              schema: {type: string}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/actions:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    get:
+      summary: The actions the agent may take now (none for a data session).
+      responses:
+        "200":
+          description: Ground actions in libPRADA's syntax.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [actions]
+                properties:
+                  actions:
+                    type: array
+                    items: {type: string, example: "grab(61)"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/events:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    get:
+      summary: Server-Sent Events of a session.
+      description: |
+        `hello` (the session's id and steps, first), `step` (a HistoryRecord after each step),
+        `job` (a Job when a step job ends), `deleted`. Comment lines keep the stream alive.
+      responses:
+        "200":
+          description: An event stream.
+          content:
+            text/event-stream:
+              schema: {type: string}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/jobs/{id}:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    get:
+      summary: A step job's progress.
+      responses:
+        "200":
+          description: The job.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [job]
+                properties:
+                  job: {$ref: "#/components/schemas/Job"}
+        "404": {$ref: "#/components/responses/NotFound"}
+    delete:
+      summary: Cancel a step job; it stops after the step in progress.
+      responses:
+        "202":
+          description: Cancelling.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [job]
+                properties:
+                  job: {$ref: "#/components/schemas/Job"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/experiments:
+    get:
+      summary: Every experiment.
+      responses:
+        "200":
+          description: The experiments, oldest first.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [experiments]
+                properties:
+                  experiments:
+                    type: array
+                    items: {$ref: "#/components/schemas/Experiment"}
+    post:
+      summary: Run the six-setting comparison in the background.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/ExperimentRequest"}
+      responses:
+        "202":
+          description: Started; `Location` names it.
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [experiment]
+                properties:
+                  experiment: {$ref: "#/components/schemas/Experiment"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "409": {$ref: "#/components/responses/Conflict"}
+        "413": {$ref: "#/components/responses/TooLarge"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/experiments/{id}:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: format, in: query, schema: {type: string, enum: [json, csv], default: json}}
+    get:
+      summary: An experiment's status and, when done, its summary; `format=csv` gives steps.csv.
+      responses:
+        "200":
+          description: The experiment.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [experiment]
+                properties:
+                  experiment: {$ref: "#/components/schemas/Experiment"}
+            text/csv:
+              schema: {type: string}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
+    delete:
+      summary: Cancel a running experiment (202), or delete a finished one (204).
+      responses:
+        "202":
+          description: Cancelling.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [experiment]
+                properties:
+                  experiment: {$ref: "#/components/schemas/Experiment"}
+        "204": {description: Deleted.}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/experiments/{id}/events:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    get:
+      summary: Server-Sent Events of an experiment.
+      description: "`hello` (the experiment, first), `progress` (`{runs_done, runs}` after each run), `done` (the experiment)."
+      responses:
+        "200":
+          description: An event stream.
+          content:
+            text/event-stream:
+              schema: {type: string}
+        "404": {$ref: "#/components/responses/NotFound"}
+components:
+  parameters:
+    Id:
+      name: id
+      in: path
+      required: true
+      schema: {type: string, pattern: "^[A-Za-z0-9_-]{1,64}$"}
+  responses:
+    BadRequest:
+      description: Malformed JSON, a wrong type, an unknown member or a value out of range.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Unauthorized:
+      description: The server needs a bearer token for changes.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    NotFound:
+      description: No such resource.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Conflict:
+      description: The session is busy, or a limit is reached.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    TooLarge:
+      description: The request body is too large.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Unprocessable:
+      description: Well-formed, but it cannot be done (an object that does not exist, no experiences left).
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      additionalProperties: false
+      properties:
+        error:
+          type: object
+          required: [code, message, field]
+          additionalProperties: false
+          properties:
+            code: {type: string}
+            message: {type: string}
+            field: {type: string, nullable: true}
+    Term:
+      description: A variable (X Y Z V W U ...) or an object id.
+      oneOf:
+        - {type: string}
+        - {type: integer, minimum: 0}
+    Atom:
+      type: object
+      required: [symbol, args]
+      properties:
+        symbol: {type: string}
+        args: {type: array, items: {type: integer, minimum: 0}}
+    Fact:
+      type: object
+      required: [symbol, args]
+      properties:
+        symbol: {type: string}
+        args: {type: array, items: {type: integer, minimum: 0}}
+        value: {type: number}
+    State:
+      type: object
+      required: [objects, atoms, values]
+      properties:
+        objects: {type: array, items: {type: integer, minimum: 0}}
+        atoms: {type: array, items: {$ref: "#/components/schemas/Atom"}}
+        values:
+          type: array
+          items:
+            type: object
+            required: [symbol, args, value]
+            properties:
+              symbol: {type: string}
+              args: {type: array, items: {type: integer, minimum: 0}}
+              value: {type: number}
+    Experience:
+      type: object
+      required: [pre, action, post, weight]
+      properties:
+        pre: {$ref: "#/components/schemas/State"}
+        action: {$ref: "#/components/schemas/Atom"}
+        post: {$ref: "#/components/schemas/State"}
+        weight: {type: number, exclusiveMinimum: true, minimum: 0}
+    Literal:
+      type: object
+      required: [symbol, args, relation]
+      properties:
+        symbol: {type: string}
+        args: {type: array, items: {$ref: "#/components/schemas/Term"}}
+        relation: {type: string, enum: ["true", "false", "=", "<", "<=", ">", ">=", "=?", "+="]}
+        value: {type: number}
+    Outcome:
+      type: object
+      required: [probability, changes]
+      properties:
+        probability: {type: number, minimum: 0, maximum: 1}
+        changes: {type: array, items: {$ref: "#/components/schemas/Literal"}}
+    Rule:
+      type: object
+      required: [action, context, outcomes, noise]
+      properties:
+        action:
+          type: object
+          required: [symbol, args]
+          properties:
+            symbol: {type: string}
+            args: {type: array, items: {$ref: "#/components/schemas/Term"}}
+        context: {type: array, items: {$ref: "#/components/schemas/Literal"}}
+        outcomes: {type: array, items: {$ref: "#/components/schemas/Outcome"}}
+        noise: {type: number, minimum: 0, maximum: 1}
+    DefaultRule:
+      type: object
+      required: [no_change, noise]
+      properties:
+        no_change: {type: number, minimum: 0, maximum: 1}
+        noise: {type: number, minimum: 0, maximum: 1}
+    LearnerParameters:
+      type: object
+      additionalProperties: false
+      properties:
+        mode: {type: string, enum: [batch, incremental], default: incremental}
+        reduction: {type: string, enum: [none, exact, abstract], default: exact}
+        weighted: {type: boolean, default: true}
+        alpha: {type: number, minimum: 0, default: 0.5}
+        p_min: {type: number, exclusiveMinimum: true, minimum: 0, default: 1.0e-10}
+        p_min_default: {type: number, exclusiveMinimum: true, minimum: 0, default: 1.0e-11}
+        max_steps: {type: integer, minimum: 1, default: 10000}
+    WorldRequest:
+      type: object
+      required: [kind]
+      properties:
+        kind: {type: string, enum: [desk, rules, data], default: desk}
+        scenario: {type: string, description: "desk: thesis, tower or balls", default: thesis}
+        name: {type: string, description: "rules: a built-in world, e.g. slippery"}
+        symbols: {type: string, description: "rules, data: a libPRADA symbols file"}
+        rules: {type: string, description: "rules: the true rules (a libPRADA rules file)"}
+        state: {type: string, description: "rules: the initial state (one state line)"}
+        noise: {type: string, enum: [flip, none], description: "rules: what a noise outcome does"}
+        experiences:
+          description: "data: a libPRADA experience file, or an array of experiences"
+          oneOf:
+            - {type: string}
+            - {type: array, items: {$ref: "#/components/schemas/Experience"}}
+    SessionRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        world: {$ref: "#/components/schemas/WorldRequest"}
+        learner: {$ref: "#/components/schemas/LearnerParameters"}
+        seed: {type: integer, minimum: 0, default: 1}
+        name: {type: string, maxLength: 200}
+    Session:
+      type: object
+      required: [id, created, config, steps, busy, has_world]
+      properties:
+        id: {type: string}
+        name: {type: string}
+        created: {type: number, description: seconds since the epoch}
+        config:
+          type: object
+          required: [world, learner, seed]
+          properties:
+            world: {$ref: "#/components/schemas/WorldRequest"}
+            learner: {$ref: "#/components/schemas/LearnerParameters"}
+            seed: {type: integer}
+            name: {type: string}
+        steps: {type: integer, minimum: 0}
+        busy: {type: boolean}
+        has_world: {type: boolean}
+        steps_left: {type: integer, minimum: 0, description: "data sessions: uploaded experiences not yet learned"}
+        failed: {type: boolean}
+        last_step: {$ref: "#/components/schemas/HistoryRecord"}
+    HistoryRecord:
+      type: object
+      required: [step, action, learn_ms, step_ms, score, experiences_seen, experiences_stored, rules, changed_rules, state_changed]
+      properties:
+        step: {type: integer, minimum: 1}
+        action: {type: string}
+        learn_ms: {type: number, minimum: 0}
+        step_ms: {type: number, minimum: 0}
+        score: {type: number, nullable: true}
+        experiences_seen: {type: integer, minimum: 1}
+        experiences_stored: {type: integer, minimum: 1}
+        rules: {type: integer, minimum: 0}
+        changed_rules: {type: array, items: {type: integer, minimum: 0}}
+        state_changed: {type: boolean}
+    Job:
+      type: object
+      required: [id, session, steps, done, state]
+      properties:
+        id: {type: string}
+        session: {type: string}
+        steps: {type: integer}
+        done: {type: integer}
+        state: {type: string, enum: [queued, running, done, cancelled, failed]}
+        error: {type: string}
+    ExperimentRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        world: {$ref: "#/components/schemas/WorldRequest"}
+        settings:
+          oneOf:
+            - {type: string, enum: [all]}
+            - type: array
+              items: {type: string, enum: [batch, incremental, batch+exact, batch+abstract, incremental+exact, incremental+abstract]}
+        runs: {type: integer, minimum: 1, maximum: 200, default: 50}
+        steps: {type: integer, minimum: 1, maximum: 1000, default: 100}
+        seed: {type: integer, minimum: 0, default: 1}
+        learner: {$ref: "#/components/schemas/LearnerParameters"}
+    Experiment:
+      type: object
+      required: [id, created, status, runs_done, runs, request]
+      properties:
+        id: {type: string}
+        created: {type: number}
+        status: {type: string, enum: [running, done, cancelled, failed]}
+        runs_done: {type: integer, minimum: 0}
+        runs: {type: integer, minimum: 0}
+        request: {type: object}
+        error: {type: string}
+        summary: {$ref: "#/components/schemas/ExperimentSummary"}
+    ExperimentSummary:
+      type: object
+      required: [settings, runs, steps, seed, seconds, cancelled, summary]
+      properties:
+        settings: {type: array, items: {type: string}}
+        runs: {type: integer}
+        steps: {type: integer}
+        seed: {type: integer}
+        seconds: {type: number}
+        cancelled: {type: boolean}
+        summary:
+          type: object
+          additionalProperties:
+            type: array
+            items:
+              type: object
+              required: [step, mean_seconds, sd_seconds, mean_score, sd_score, mean_experiences_stored, mean_rules]
+              properties:
+                step: {type: integer}
+                mean_seconds: {type: number}
+                sd_seconds: {type: number}
+                mean_score: {type: number, nullable: true}
+                sd_score: {type: number, nullable: true}
+                mean_experiences_stored: {type: number}
+                mean_rules: {type: number}

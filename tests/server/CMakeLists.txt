@@ -1,0 +1,8 @@
+# API tests: the real `rulelab serve` binary on a free port, talked to over HTTP
+# (Python's standard library, with Debian's python3-yaml and python3-jsonschema).
+add_test(NAME server.api
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api_test.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server.api PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+  TIMEOUT 900)

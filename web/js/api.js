@@ -1,0 +1,88 @@
+// The REST API and its Server-Sent Events, as the page uses them.
+
+export class ApiError extends Error {
+  constructor(status, code, message, field) {
+    super(message);
+    this.status = status;
+    this.code = code;
+    this.field = field;
+  }
+}
+
+async function request(method, path, body) {
+  const init = { method, headers: {} };
+  if (body !== undefined) {
+    init.headers['Content-Type'] = 'application/json';
+    init.body = JSON.stringify(body);
+  } else if (method === 'POST') {
+    init.body = '';
+  }
+  let res;
+  try {
+    res = await fetch(path, init);
+  } catch (e) {
+    throw new ApiError(0, 'unreachable', 'The server cannot be reached.', null);
+  }
+  const type = res.headers.get('Content-Type') || '';
+  if (!res.ok) {
+    if (type.startsWith('application/json')) {
+      const err = (await res.json()).error || {};
+      throw new ApiError(res.status, err.code, err.message || res.statusText, err.field);
+    }
+    throw new ApiError(res.status, 'http', res.statusText, null);
+  }
+  if (res.status === 204) return null;
+  if (type.startsWith('application/json')) return res.json();
+  return res;
+}
+
+export const api = {
+  get: (path) => request('GET', path),
+  post: (path, body) => request('POST', path, body ?? {}),
+  del: (path) => request('DELETE', path),
+  async text(path) {
+    const res = await request('GET', path);
+    return res.text();
+  },
+};
+
+// An EventSource that reconnects on its own (the browser does) and reports its state.
+// `handlers` maps event names to functions of the parsed data; onOpen runs on every
+// (re)connection, so the view can reload what it may have missed while the server was down.
+export function subscribe(path, handlers, onOpen) {
+  const source = new EventSource(path);
+  const status = document.getElementById('connection');
+  source.onopen = () => {
+    if (status) status.textContent = '';
+    onOpen?.();
+  };
+  source.onerror = () => {
+    if (status) status.textContent = 'reconnecting…';
+  };
+  for (const [name, fn] of Object.entries(handlers)) {
+    source.addEventListener(name, (e) => fn(JSON.parse(e.data)));
+  }
+  return () => source.close();
+}
+
+// The session's world picture: a PNG plus the label anchors the server sends in a header.
+export async function snapshot(id, { width, height, camera }) {
+  const res = await fetch(`/api/v1/sessions/${id}/snapshot.png?width=${width}&height=${height}&camera=${camera}`);
+  if (!res.ok) {
+    let message = res.statusText;
+    try { message = (await res.json()).error.message; } catch (_) { /* not JSON */ }
+    throw new ApiError(res.status, 'snapshot', message, null);
+  }
+  const labels = JSON.parse(res.headers.get('X-Rulelab-Labels') || '[]');
+  return { url: URL.createObjectURL(await res.blob()), labels };
+}
+
+export function download(filename, text, type = 'text/plain') {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = filename;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}

@@ -1,0 +1,134 @@
+// The sessions list and the form that creates a session. Validation messages from the API
+// appear next to the field they name.
+import { api, ApiError } from './api.js';
+import { h, clear, fmt } from './dom.js';
+
+const SCENARIOS = ['thesis', 'tower', 'balls'];
+const RULES_WORLDS = ['slippery'];
+
+function field(label, input, apiField, hint) {
+  const id = `f-${apiField.replace(/\W/g, '-')}`;
+  input.id = id;
+  input.dataset.field = apiField;
+  return h('div', { class: 'field' },
+    h('label', { for: id }, label), input,
+    hint ? h('small', { class: 'hint' }, hint) : null,
+    h('small', { class: 'error', 'data-error-for': apiField, role: 'alert' }));
+}
+
+function select(options, value) {
+  return h('select', {}, options.map(([v, text]) => h('option', { value: v, selected: v === value }, text)));
+}
+
+function number(value, attrs = {}) {
+  return h('input', { type: 'number', value, step: 'any', ...attrs });
+}
+
+function readFile(input) {
+  const file = input.files?.[0];
+  return file ? file.text() : Promise.resolve('');
+}
+
+function createForm(onCreated) {
+  const kind = select([['desk', 'Desk world (Bullet)'], ['rules', 'Rules world (known rules)'], ['data', 'My data (libPRADA files)']], 'desk');
+  const scenario = select(SCENARIOS.map((s) => [s, s]), 'thesis');
+  const rulesName = select(RULES_WORLDS.map((s) => [s, s]), 'slippery');
+  const symbolsFile = h('input', { type: 'file', accept: '.dat,.txt' });
+  const dataFile = h('input', { type: 'file', accept: '.dat,.txt' });
+  const mode = select([['incremental', 'incremental'], ['batch', 'batch']], 'incremental');
+  const reduction = select([['exact', 'exact'], ['abstract', 'abstract'], ['none', 'none']], 'exact');
+  const weighted = h('input', { type: 'checkbox', checked: true });
+  const alpha = number(0.5, { min: 0 });
+  const pMin = number('1e-10', { min: 0 });
+  const pMinDefault = number('1e-11', { min: 0 });
+  const seed = number(1, { min: 0, step: 1 });
+  const name = h('input', { type: 'text', maxlength: 200, placeholder: 'optional' });
+
+  const desk = h('div', { class: 'world-desk' }, field('Scenario', scenario, 'world.scenario'));
+  const rules = h('div', { class: 'world-rules', hidden: true }, field('World', rulesName, 'world.name'));
+  const data = h('div', { class: 'world-data', hidden: true },
+    field('Symbols file', symbolsFile, 'world.symbols', 'libPRADA symbols file'),
+    field('Experiences file', dataFile, 'world.experiences', 'libPRADA experience file (SASAS)'));
+  kind.addEventListener('change', () => {
+    desk.hidden = kind.value !== 'desk';
+    rules.hidden = kind.value !== 'rules';
+    data.hidden = kind.value !== 'data';
+  });
+
+  const submit = h('button', { type: 'submit', class: 'primary' }, 'Create session');
+  const formError = h('p', { class: 'error form-error', role: 'alert' });
+  const form = h('form', { class: 'create', 'aria-label': 'Create a session' },
+    h('h2', {}, 'New session'),
+    h('fieldset', {}, h('legend', {}, 'World'), field('Kind', kind, 'world.kind'), desk, rules, data),
+    h('fieldset', {}, h('legend', {}, 'Learner'),
+      field('Mode', mode, 'learner.mode'), field('Reduction', reduction, 'learner.reduction'),
+      field('Keep counts as weights', weighted, 'learner.weighted'),
+      field('α (penalty per literal)', alpha, 'learner.alpha'),
+      field('p_min', pMin, 'learner.p_min'), field('p_min (default rule)', pMinDefault, 'learner.p_min_default')),
+    h('fieldset', {}, h('legend', {}, 'Session'), field('Seed', seed, 'seed'), field('Name', name, 'name')),
+    formError, submit);
+
+  form.addEventListener('submit', async (e) => {
+    e.preventDefault();
+    for (const el of form.querySelectorAll('[data-error-for]')) el.textContent = '';
+    for (const el of form.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
+    formError.textContent = '';
+    const world = { kind: kind.value };
+    if (kind.value === 'desk') world.scenario = scenario.value;
+    if (kind.value === 'rules') world.name = rulesName.value;
+    if (kind.value === 'data') {
+      world.symbols = await readFile(symbolsFile);
+      world.experiences = await readFile(dataFile);
+    }
+    const body = {
+      world,
+      learner: {
+        mode: mode.value, reduction: reduction.value, weighted: weighted.checked,
+        alpha: Number(alpha.value), p_min: Number(pMin.value), p_min_default: Number(pMinDefault.value),
+      },
+      seed: Number(seed.value),
+    };
+    if (name.value) body.name = name.value;
+    submit.disabled = true;
+    try {
+      const s = await api.post('/api/v1/sessions', body);
+      onCreated(s);
+    } catch (err) {
+      const target = err instanceof ApiError && err.field ? form.querySelector(`[data-error-for="${err.field}"]`) : null;
+      if (target) {
+        target.textContent = err.message;
+        form.querySelector(`[data-field="${err.field}"]`)?.setAttribute('aria-invalid', 'true');
+        form.querySelector(`[data-field="${err.field}"]`)?.focus();
+      } else {
+        formError.textContent = err.message;
+      }
+    } finally {
+      submit.disabled = false;
+    }
+  });
+  return form;
+}
+
+function describe(config) {
+  const w = config.world;
+  const world = w.kind === 'desk' ? `desk: ${w.scenario}` : w.kind === 'rules' ? `rules: ${w.name || 'uploaded'}` : 'data';
+  const l = config.learner;
+  return `${world} · ${l.mode}${l.reduction !== 'none' ? ' + ' + l.reduction : ''} · seed ${config.seed}`;
+}
+
+export async function renderSessions(view) {
+  clear(view);
+  const list = h('ul', { class: 'session-list', 'aria-label': 'Sessions' });
+  const section = h('section', { class: 'sessions' }, h('h1', {}, 'Sessions'), list);
+  view.append(h('div', { class: 'two-column' }, section,
+    createForm((s) => { location.hash = `#/sessions/${s.id}`; })));
+  const { sessions } = await api.get('/api/v1/sessions');
+  if (!sessions.length) list.append(h('li', { class: 'empty' }, 'No sessions yet: create one.'));
+  for (const s of sessions.reverse()) {
+    const last = s.last_step;
+    list.append(h('li', {},
+      h('a', { href: `#/sessions/${s.id}` }, h('strong', {}, s.name || s.id)),
+      h('span', { class: 'meta' }, describe(s.config)),
+      h('span', { class: 'meta' }, `${s.steps} steps${last ? ` · score ${fmt(last.score)} · ${last.rules} rules` : ''}`)));
+  }
+}
