@@ -271,6 +271,63 @@ paths:
                     type: array
                     items: {type: string, example: "grab(61)"}
         "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/snapshot.png:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: width, in: query, schema: {type: integer, minimum: 64, maximum: 1920, default: 640}}
+      - {name: height, in: query, schema: {type: integer, minimum: 64, maximum: 1080, default: 480}}
+      - {name: camera, in: query, schema: {type: string, enum: [front, top, side], default: front}}
+    get:
+      summary: A picture of the world now (desk worlds), rendered off-screen.
+      description: |
+        The PNG, with the label anchors in the header `X-Rulelab-Labels`: a JSON array of
+        `{"id", "x", "y", "visible"}` (pixels from the top-left corner; `visible` is false when
+        the object is out of view or hidden), so a page can write the rules' object ids over it.
+      responses:
+        "200":
+          description: The picture.
+          headers:
+            X-Rulelab-Labels: {schema: {type: string}}
+          content:
+            image/png:
+              schema: {type: string, format: binary}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/sessions/{id}/replay:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: width, in: query, schema: {type: integer, minimum: 64, maximum: 1920, default: 640}}
+      - {name: height, in: query, schema: {type: integer, minimum: 64, maximum: 1080, default: 480}}
+      - {name: camera, in: query, schema: {type: string, enum: [front, top, side], default: front}}
+    get:
+      summary: The frames of the last action as it played out (about ten per second), for a replay.
+      responses:
+        "200":
+          description: The frames, as base64 PNGs with their label anchors.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [step, fps, width, height, frames]
+                properties:
+                  step: {type: integer}
+                  fps: {type: number}
+                  width: {type: integer}
+                  height: {type: integer}
+                  frames:
+                    type: array
+                    items:
+                      type: object
+                      required: [png, labels]
+                      properties:
+                        png: {type: string, description: base64}
+                        labels:
+                          type: array
+                          items: {$ref: "#/components/schemas/LabelAnchor"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
   /api/v1/sessions/{id}/events:
     parameters: [{$ref: "#/components/parameters/Id"}]
     get:
@@ -441,6 +498,14 @@ components:
             code: {type: string}
             message: {type: string}
             field: {type: string, nullable: true}
+    LabelAnchor:
+      type: object
+      required: [id, x, y, visible]
+      properties:
+        id: {type: integer}
+        x: {type: number}
+        y: {type: number}
+        visible: {type: boolean}
     Term:
       description: A variable (X Y Z V W U ...) or an object id.
       oneOf:

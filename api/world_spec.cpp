@@ -1,5 +1,7 @@
 #include "api/world_spec.h"
 
+#include "api/scenario_json.h"
+#include "engine/world/desk/desk_world.h"
 #include "engine/world/rules_world.h"
 
 namespace rulelab::api {
@@ -38,7 +40,20 @@ Result<WorldFactory> ParseWorldSpec(const std::string& spec) {
       return std::unique_ptr<World>(std::make_unique<RulesWorld>(*shared));
     });
   }
-  return Error::InvalidArgument("unknown world kind '" + kind + "' (rules:...)", "world");
+  if (kind == "desk") {
+    if (rest.empty()) return Error::InvalidArgument("world 'desk:' takes a scenario name or a .json file", "world");
+    auto scenario = LoadScenario(rest);
+    if (!scenario.ok()) return Error(scenario.error().code(), scenario.error().message(), "world");
+    auto shared = std::make_shared<const desk::ScenarioDescription>(std::move(scenario).value());
+    std::shared_ptr<const Vocabulary> vocabulary = DeskVocabulary();
+    // Fail now, not in every run, if the world cannot be made.
+    RULELAB_RETURN_IF_ERROR(desk::DeskWorld::Create(*shared, vocabulary));
+    return WorldFactory([shared, vocabulary]() -> Result<std::unique_ptr<World>> {
+      RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<desk::DeskWorld> world, desk::DeskWorld::Create(*shared, vocabulary));
+      return std::unique_ptr<World>(std::move(world));
+    });
+  }
+  return Error::InvalidArgument("unknown world kind '" + kind + "' (rules:..., desk:...)", "world");
 }
 
 }  // namespace rulelab::api

@@ -1,6 +1,7 @@
 // Eigen (via the learner) must come before httplib.h: httplib includes <resolv.h>, whose
 // `_res` macro breaks Eigen 3.4 (../shared/STACK.md).
 #include "server/app.h"
+#include "render/renderer_pool.h"
 
 #include <httplib.h>
 
@@ -200,8 +201,9 @@ Result<std::unique_ptr<App>> App::Create(const ServerOptions& options) {
   RULELAB_ASSIGN_OR_RETURN(app->store_, Store::Open(options.db));
   if (auto text = prada::ReadFile(options.openapi_path); text.ok()) app->openapi_ = std::move(text).value();
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores);
-  app->experiments_pool_ = std::make_unique<WorkerPool>(1);
+  // Learning runs below the HTTP threads' priority: reads stay fast while sessions step.
+  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, 5);
+  app->experiments_pool_ = std::make_unique<WorkerPool>(1, 10);
   RULELAB_RETURN_IF_ERROR(app->RestoreAll());
   app->http_ = std::make_unique<httplib::Server>();
   app->RegisterRoutes();
@@ -272,6 +274,8 @@ std::vector<RouteInfo> App::Routes() {
       {"GET", "/api/v1/sessions/{id}/history"},
       {"GET", "/api/v1/sessions/{id}/experiences"},
       {"GET", "/api/v1/sessions/{id}/actions"},
+      {"GET", "/api/v1/sessions/{id}/snapshot.png"},
+      {"GET", "/api/v1/sessions/{id}/replay"},
       {"GET", "/api/v1/sessions/{id}/events"},
       {"GET", "/api/v1/jobs/{id}"},
       {"DELETE", "/api/v1/jobs/{id}"},
@@ -373,6 +377,8 @@ void App::RegisterRoutes() {
   route("GET", "/api/v1/sessions/{id}/history", "/api/v1/sessions/" + id + "/history", &App::GetHistory);
   route("GET", "/api/v1/sessions/{id}/experiences", "/api/v1/sessions/" + id + "/experiences", &App::GetExperiences);
   route("GET", "/api/v1/sessions/{id}/actions", "/api/v1/sessions/" + id + "/actions", &App::GetActions);
+  route("GET", "/api/v1/sessions/{id}/snapshot.png", "/api/v1/sessions/" + id + "/snapshot\\.png", &App::GetSnapshot);
+  route("GET", "/api/v1/sessions/{id}/replay", "/api/v1/sessions/" + id + "/replay", &App::GetReplay);
   route("GET", "/api/v1/sessions/{id}/events", "/api/v1/sessions/" + id + "/events", &App::SessionEvents);
   route("GET", "/api/v1/jobs/{id}", "/api/v1/jobs/" + id, &App::GetJob);
   route("DELETE", "/api/v1/jobs/{id}", "/api/v1/jobs/" + id, &App::DeleteJob);
@@ -414,6 +420,12 @@ std::shared_ptr<Session> App::FindSession(const std::string& id) const {
   std::lock_guard<std::mutex> lock(mu_);
   auto it = sessions_.find(id);
   return it == sessions_.end() ? nullptr : it->second;
+}
+
+std::shared_ptr<Session> App::SessionOr404(const httplib::Request& req, httplib::Response& res) const {
+  auto s = FindSession(req.matches[1]);
+  if (!s) SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  return s;
 }
 
 std::shared_ptr<App::Job> App::FindJob(const std::string& id) const {
@@ -473,8 +485,8 @@ void App::ListSessions(const httplib::Request&, httplib::Response& res) {
 }
 
 void App::GetSession(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   Json j = SessionSummary(*s);
   const auto history = s->History();
   if (!history.empty()) j["last_step"] = ToJson(history.back());
@@ -482,8 +494,8 @@ void App::GetSession(const httplib::Request& req, httplib::Response& res) {
 }
 
 void App::DeleteSession(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   if (!s->TryBeginStep()) return SendError(res, 409, "busy", "the session is stepping; cancel its job first");
   if (Status st = store_->DeleteSession(s->id()); !st.ok()) {
     s->EndStep();
@@ -498,8 +510,8 @@ void App::DeleteSession(const httplib::Request& req, httplib::Response& res) {
 }
 
 void App::PostSteps(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   auto body = Body(req);
   if (!body.ok()) return SendError(res, body.error());
   const Json& b = body.value();
@@ -589,8 +601,8 @@ void App::RunStepJob(const std::shared_ptr<Session>& s, const std::shared_ptr<Jo
 }
 
 void App::GetState(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   auto format = FormatParam(req, {"json", "prada"});
   if (!format.ok()) return SendError(res, format.error());
   const State state = s->CurrentState();
@@ -615,8 +627,8 @@ void App::GetState(const httplib::Request& req, httplib::Response& res) {
 }
 
 void App::GetRules(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   auto format = FormatParam(req, {"json", "prada", "text"});
   if (!format.ok()) return SendError(res, format.error());
   const RuleSet rules = s->Rules();
@@ -632,8 +644,8 @@ void App::GetRules(const httplib::Request& req, httplib::Response& res) {
 }
 
 void App::GetHistory(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   auto format = FormatParam(req, {"json", "csv"});
   if (!format.ok()) return SendError(res, format.error());
   const auto history = s->History();
@@ -654,8 +666,8 @@ void App::GetHistory(const httplib::Request& req, httplib::Response& res) {
 }
 
 void App::GetExperiences(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   auto format = FormatParam(req, {"json", "prada"});
   if (!format.ok()) return SendError(res, format.error());
   auto offset = IntParam(req, "offset", 0, 0, 1LL << 40);
@@ -669,11 +681,115 @@ void App::GetExperiences(const httplib::Request& req, httplib::Response& res) {
 }
 
 void App::GetActions(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   Json list = Json::array();
   for (const auto& a : s->Actions()) list.push_back(ToString(s->vocabulary(), a));
   SendJson(res, 200, {{"actions", list}});
+}
+
+// ---- pictures -------------------------------------------------------------------------------
+
+namespace {
+
+std::string Base64(const std::string& in) {
+  static constexpr char kTable[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const uint32_t n = (uint32_t(uint8_t(in[i])) << 16) | (uint32_t(uint8_t(in[i + 1])) << 8) | uint8_t(in[i + 2]);
+    for (int k = 18; k >= 0; k -= 6) out += kTable[(n >> k) & 63];
+  }
+  if (i < in.size()) {
+    uint32_t n = uint32_t(uint8_t(in[i])) << 16;
+    if (i + 1 < in.size()) n |= uint32_t(uint8_t(in[i + 1])) << 8;
+    out += kTable[(n >> 18) & 63];
+    out += kTable[(n >> 12) & 63];
+    out += i + 1 < in.size() ? kTable[(n >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+Json LabelsJson(const std::vector<render::LabelAnchor>& anchors) {
+  Json list = Json::array();
+  for (const auto& a : anchors) {
+    list.push_back({{"id", a.id}, {"x", std::round(a.x * 10) / 10}, {"y", std::round(a.y * 10) / 10}, {"visible", a.visible}});
+  }
+  return list;
+}
+
+}  // namespace
+
+Result<render::RendererPool*> App::Renderers() {
+  std::lock_guard<std::mutex> lock(render_mu_);
+  if (!renderers_) {
+    auto pool = render::RendererPool::Create(0);
+    if (!pool.ok()) return Error::Internal("the renderer could not start: " + pool.error().message());
+    renderers_ = std::move(pool).value();
+    render_pool_ = std::make_unique<WorkerPool>(static_cast<size_t>(renderers_->size()));
+  }
+  return renderers_.get();
+}
+
+// The size and camera of a picture from ?width&height&camera (a preset: front, top, side).
+static Result<render::RenderOptions> PictureOptions(const httplib::Request& req, const Scene& scene,
+                                                    const ServerLimits& limits) {
+  render::RenderOptions o;
+  RULELAB_ASSIGN_OR_RETURN(long long w, IntParam(req, "width", 640, render::kMinImageWidth,
+                                                 std::min(limits.max_image_width, render::kMaxImageWidth)));
+  RULELAB_ASSIGN_OR_RETURN(long long h, IntParam(req, "height", 480, render::kMinImageHeight,
+                                                 std::min(limits.max_image_height, render::kMaxImageHeight)));
+  o.width = static_cast<int>(w);
+  o.height = static_cast<int>(h);
+  auto camera = render::CameraPreset(Param(req, "camera", "front"), scene);
+  if (!camera.ok()) return Error::InvalidArgument("camera: one of front, top, side", "camera");
+  o.camera = camera.value();
+  return o;
+}
+
+void App::GetSnapshot(const httplib::Request& req, httplib::Response& res) {
+  auto s = SessionOr404(req, res);
+  if (!s) return;
+  const std::optional<Scene> scene = s->CurrentScene();
+  if (!scene) return SendError(res, 422, "semantic_error", "this session's world has no picture (only desk worlds do)");
+  auto options = PictureOptions(req, *scene, options_.limits);
+  if (!options.ok()) return SendError(res, options.error());
+  auto pool = Renderers();
+  if (!pool.ok()) return SendError(res, pool.error());
+  auto done = std::make_shared<std::promise<Result<render::RenderedPng>>>();
+  auto future = done->get_future();
+  render_pool_->Submit([&, done] { done->set_value(pool.value()->RenderPng(*scene, options.value())); });
+  auto png = future.get();
+  if (!png.ok()) return SendError(res, png.error());
+  res.set_header("X-Rulelab-Labels", LabelsJson(png.value().anchors).dump());
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(std::move(png.value().png), "image/png");
+}
+
+void App::GetReplay(const httplib::Request& req, httplib::Response& res) {
+  auto s = SessionOr404(req, res);
+  if (!s) return;
+  const std::optional<Scene> scene = s->CurrentScene();
+  if (!scene) return SendError(res, 422, "semantic_error", "this session's world has no picture (only desk worlds do)");
+  auto options = PictureOptions(req, *scene, options_.limits);
+  if (!options.ok()) return SendError(res, options.error());
+  std::vector<Scene> frames = s->LastActionFrames();
+  if (frames.size() > render::kMaxReplayFrames) frames.resize(render::kMaxReplayFrames);
+  Json list = Json::array();
+  if (!frames.empty()) {
+    auto pool = Renderers();
+    if (!pool.ok()) return SendError(res, pool.error());
+    auto done = std::make_shared<std::promise<Result<std::vector<render::RenderedPng>>>>();
+    auto future = done->get_future();
+    render_pool_->Submit([&, done] { done->set_value(pool.value()->RenderFrames(frames, options.value())); });
+    auto pngs = future.get();
+    if (!pngs.ok()) return SendError(res, pngs.error());
+    for (const auto& p : pngs.value()) list.push_back({{"png", Base64(p.png)}, {"labels", LabelsJson(p.anchors)}});
+  }
+  SendJson(res, 200, {{"step", s->steps()}, {"fps", 10}, {"width", options.value().width},
+                      {"height", options.value().height}, {"frames", list}});
 }
 
 void App::Stream(httplib::Response& res, const std::string& topic, std::string initial) {
@@ -701,8 +817,8 @@ void App::Stream(httplib::Response& res, const std::string& topic, std::string i
 }
 
 void App::SessionEvents(const httplib::Request& req, httplib::Response& res) {
-  auto s = FindSession(req.matches[1]);
-  if (!s) return SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  auto s = SessionOr404(req, res);
+  if (!s) return;
   // The stream opens with where the session is, so a client that reconnects can catch up.
   Json hello = {{"id", s->id()}, {"steps", s->steps()}};
   Stream(res, "session:" + s->id(), "retry: 2000\nevent: hello\ndata: " + hello.dump() + "\n\n");
@@ -760,6 +876,10 @@ void App::CreateExperiment(const httplib::Request& req, httplib::Response& res) 
       if (!v.is_number_unsigned()) return SendError(res, 400, "invalid_argument", "seed: a non-negative integer", "seed");
       e->spec.seed = v.get<uint64_t>();
     } else if (k == "learner") {
+      if (v.is_object() && v.contains("seed")) {
+        return SendError(res, 400, "invalid_argument", "learner.seed: each run's learners are seeded from the experiment's seed",
+                         "learner.seed");
+      }
       auto p = api::LearnerParametersFromJson(v, "learner", e->spec.learner);
       if (!p.ok()) return SendError(res, p.error());
       e->spec.learner = p.value();

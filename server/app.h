@@ -22,6 +22,10 @@
 #include "server/store.h"
 #include "server/worker_pool.h"
 
+namespace rulelab::render {
+class RendererPool;
+}
+
 namespace httplib {
 class Server;
 struct Request;
@@ -78,6 +82,8 @@ class App {
   Status RestoreAll();
 
   std::shared_ptr<Session> FindSession(const std::string& id) const;
+  // The session named by the route's first match, or nullptr after answering 404.
+  std::shared_ptr<Session> SessionOr404(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> FindJob(const std::string& id) const;
   std::shared_ptr<Experiment> FindExperiment(const std::string& id) const;
 
@@ -92,6 +98,8 @@ class App {
   void GetHistory(const httplib::Request& req, httplib::Response& res);
   void GetExperiences(const httplib::Request& req, httplib::Response& res);
   void GetActions(const httplib::Request& req, httplib::Response& res);
+  void GetSnapshot(const httplib::Request& req, httplib::Response& res);
+  void GetReplay(const httplib::Request& req, httplib::Response& res);
   void SessionEvents(const httplib::Request& req, httplib::Response& res);
   void GetJob(const httplib::Request& req, httplib::Response& res);
   void DeleteJob(const httplib::Request& req, httplib::Response& res);
@@ -112,6 +120,11 @@ class App {
   std::unique_ptr<httplib::Server> http_;
   std::unique_ptr<WorkerPool> steps_pool_;
   std::unique_ptr<WorkerPool> experiments_pool_;
+  // Pictures: OSMesa renderers, made on the first request for one, and the threads that use them.
+  Result<render::RendererPool*> Renderers();
+  std::mutex render_mu_;
+  std::unique_ptr<render::RendererPool> renderers_;
+  std::unique_ptr<WorkerPool> render_pool_;
   EventHub events_;
   Metrics metrics_;
   std::string openapi_;

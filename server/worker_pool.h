@@ -1,6 +1,12 @@
 // A fixed pool of worker threads running queued tasks in order of submission. Sessions' steps
-// and experiments run here, never on the HTTP threads.
+// and experiments run here, never on the HTTP threads. Workers may run at a lower scheduling
+// priority (a positive nice value) so that requests stay quick while learning keeps every
+// core busy.
 #pragma once
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <condition_variable>
 #include <deque>
@@ -13,8 +19,14 @@ namespace rulelab::server {
 
 class WorkerPool {
  public:
-  explicit WorkerPool(size_t threads) {
-    for (size_t i = 0; i < std::max<size_t>(1, threads); ++i) threads_.emplace_back([this] { Run(); });
+  explicit WorkerPool(size_t threads, int nice = 0) {
+    for (size_t i = 0; i < std::max<size_t>(1, threads); ++i) {
+      threads_.emplace_back([this, nice] {
+        // Linux schedules threads individually: this lowers the priority of this thread only.
+        if (nice > 0) setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice);
+        Run();
+      });
+    }
   }
   ~WorkerPool() {
     {

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and learn rules from the bundled desktop data
-# (libPRADA's demo set), printing them as the thesis writes them with their score.
+# The main job: install what is missing, build, and serve the API and the dashboard with a ready
+# demo session (the thesis's desk scenario, incremental learning with exact reduction).
+# Extra arguments go to `rulelab serve` (e.g. --port 9000, --host 0.0.0.0 --token T).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup.sh"
 "$root/tools/build.sh" Release "$root/build" >/dev/null
-d=$root/data/libprada/desktop
-exec "$root/build/cli/rulelab" learn --symbols "$d/symbols.dat" --data "$d/data.dat" "$@"
+cd "$root"
+exec "$root/build/cli/rulelab" serve --demo --db "$root/rulelab.db" --web "$root/web" --data "$root/data" \
+  --openapi "$root/api/openapi.yaml" "$@"

@@ -7,6 +7,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 mode=${1:-release}
 "$root/tools/setup.sh" --test
+# The browser tests' one npm package (playwright-core; it uses Debian's chromium, no download).
+if [[ ! -d "$root/tests/web/node_modules/playwright-core" ]]; then
+  (cd "$root/tests/web" && npm ci --no-audit --no-fund --silent)
+fi
 jobs=$(nproc)
 case "$mode" in
   release|"")

@@ -77,21 +77,12 @@ EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Lite
   const Rule& base = parent.rule;
   // Variables of the literal that the parent does not have.
   int fresh = -1, num_fresh = 0;
-  {
-    std::array<bool, kMaxVariables> used{};
-    auto mark = [&](const Literal& l) {
-      for (int i = 0; i < l.arity; ++i) {
-        if (l.args[static_cast<size_t>(i)].is_var()) used[static_cast<size_t>(l.args[static_cast<size_t>(i)].var())] = true;
-      }
-    };
-    mark(base.action);
-    for (const auto& l : base.context) mark(l);
-    for (int i = 0; i < literal.arity; ++i) {
-      const Term t = literal.args[static_cast<size_t>(i)];
-      if (t.is_var() && !used[static_cast<size_t>(t.var())] && t.var() != fresh) {
-        fresh = t.var();
-        ++num_fresh;
-      }
+  const std::array<bool, kMaxVariables> used = UsedVariables(base);
+  for (int i = 0; i < literal.arity; ++i) {
+    const Term t = literal.args[static_cast<size_t>(i)];
+    if (t.is_var() && !used[static_cast<size_t>(t.var())] && t.var() != fresh) {
+      fresh = t.var();
+      ++num_fresh;
     }
   }
   Rule rule = base;

@@ -94,6 +94,16 @@ void AddAtom(ExperienceGraph& g, const std::vector<ObjectId>& objects, const Gro
   }
 }
 
+// nauty keeps work space per thread and frees it only when asked: do it as each thread that
+// used it ends (experiments run learners on worker threads).
+struct NautyThreadWorkspace {
+  ~NautyThreadWorkspace() {
+    nauty_freedyn();
+    nautil_freedyn();
+    naugraph_freedyn();
+  }
+};
+
 }  // namespace
 
 std::string ExactKey(const Experience& e) {
@@ -140,6 +150,8 @@ std::string CanonicalKey(const Vocabulary&, const Experience& e) {
                                                 g.colour[static_cast<size_t>(lab[static_cast<size_t>(i + 1)])];
     ptn[static_cast<size_t>(i)] = last_of_cell ? 0 : 1;
   }
+  thread_local NautyThreadWorkspace workspace;
+  (void)workspace;
   const int m = SETWORDSNEEDED(n);
   nauty_check(WORDSIZE, m, n, NAUTYVERSIONID);
   std::vector<graph> adjacency(static_cast<size_t>(m) * static_cast<size_t>(n), 0);

@@ -37,7 +37,7 @@ std::vector<int> RuleVariables(const Rule& rule) {
   return vars;
 }
 
-int FreshVariable(const Rule& rule) {
+std::array<bool, kMaxVariables> UsedVariables(const Rule& rule) {
   std::array<bool, kMaxVariables> used{};
   auto mark = [&](const Literal& l) {
     for (int i = 0; i < l.arity; ++i) {
@@ -46,6 +46,11 @@ int FreshVariable(const Rule& rule) {
   };
   mark(rule.action);
   for (const auto& l : rule.context) mark(l);
+  return used;
+}
+
+int FreshVariable(const Rule& rule) {
+  const std::array<bool, kMaxVariables> used = UsedVariables(rule);
   for (int v = 0; v < kMaxVariables; ++v) {
     if (!used[static_cast<size_t>(v)]) return v;
   }

@@ -26,6 +26,8 @@ std::string ContextKey(const Rule& rule);
 // The variables of a rule: action variables, then deictic references, ascending each.
 std::vector<int> RuleVariables(const Rule& rule);
 std::vector<int> ActionVariables(const Rule& rule);
+// Which variables the rule's action and context use.
+std::array<bool, kMaxVariables> UsedVariables(const Rule& rule);
 // The smallest variable not used by the rule's action or context.
 int FreshVariable(const Rule& rule);
 

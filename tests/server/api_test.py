@@ -188,6 +188,48 @@ class SessionTest(ServerTest):
         self.assertIn("wobbly", err["error"]["message"])
 
 
+class DeskTest(ServerTest):
+    def test_the_empty_body_gives_the_documented_defaults(self):
+        _, s = self.server.json("POST", "/api/v1/sessions", {}, expect=201)
+        self.assertEqual(s["config"]["world"], {"kind": "desk", "scenario": "thesis"})
+        self.assertEqual((s["config"]["learner"]["mode"], s["config"]["learner"]["reduction"], s["config"]["seed"]),
+                         ("incremental", "exact", 1))
+
+    def test_snapshots_with_label_anchors_and_replays(self):
+        sid = self.create({})
+        status, headers, png = self.server.request("GET", f"/api/v1/sessions/{sid}/snapshot.png?width=320&height=240&camera=front")
+        self.assertEqual(status, 200)
+        self.assertEqual(headers["content-type"], "image/png")
+        self.assertTrue(png.startswith(b"\x89PNG\r\n\x1a\n"))
+        labels = json.loads(headers["x-rulelab-labels"])
+        _, state = self.server.json("GET", f"/api/v1/sessions/{sid}/state", expect=200)
+        self.assertEqual(sorted(l["id"] for l in labels), sorted(state["state"]["objects"]))
+        visible = [l for l in labels if l["visible"]]
+        self.assertTrue(visible)
+        for l in visible:
+            self.assertTrue(0 <= l["x"] < 320 and 0 <= l["y"] < 240, l)
+        # The same picture twice is the same bytes (rendering is deterministic).
+        self.assertEqual(self.server.request("GET", f"/api/v1/sessions/{sid}/snapshot.png?width=320&height=240")[2], png)
+        _, replay = self.server.json("GET", f"/api/v1/sessions/{sid}/replay?width=160&height=120", expect=200)
+        CONTRACT.validate("GET", "/api/v1/sessions/{id}/replay", 200, replay)
+        self.assertEqual(replay["frames"], [])  # nothing happened yet
+        grab = next(a for a in self.server.json("GET", f"/api/v1/sessions/{sid}/actions")[1]["actions"] if a.startswith("grab("))
+        self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {"action": grab}, expect=200)
+        _, replay = self.server.json("GET", f"/api/v1/sessions/{sid}/replay?width=160&height=120", expect=200)
+        CONTRACT.validate("GET", "/api/v1/sessions/{id}/replay", 200, replay)
+        self.assertGreater(len(replay["frames"]), 1)
+        self.assertNotEqual(self.server.request("GET", f"/api/v1/sessions/{sid}/snapshot.png?width=320&height=240")[2], png)
+
+    def test_picture_errors(self):
+        sid = self.create({})
+        self.expect_error("GET", f"/api/v1/sessions/{sid}/snapshot.png?width=10", 400, field="width")
+        self.expect_error("GET", f"/api/v1/sessions/{sid}/snapshot.png?height=5000", 400, field="height")
+        self.expect_error("GET", f"/api/v1/sessions/{sid}/snapshot.png?camera=fisheye", 400, field="camera")
+        rules = self.create()
+        self.expect_error("GET", f"/api/v1/sessions/{rules}/snapshot.png", 422)
+        self.expect_error("GET", f"/api/v1/sessions/{rules}/replay", 422)
+
+
 class ErrorTest(ServerTest):
     def test_every_error_class(self):
         sid = self.create()

@@ -19,7 +19,7 @@ function launchForm() {
   const boxes = SETTINGS.map((s) => h('label', { class: 'check' }, h('input', { type: 'checkbox', value: s, checked: true }), s));
   const error = h('p', { class: 'error', role: 'alert' });
   const submit = h('button', { type: 'submit', class: 'primary' }, 'Run experiment');
-  const form = h('form', { class: 'create', 'aria-label': 'Run an experiment' },
+  const form = h('form', { class: 'create', novalidate: true, 'aria-label': 'Run an experiment' },
     h('h2', {}, 'New experiment'),
     h('div', { class: 'field' }, h('label', { for: 'x-world' }, 'World'), world),
     h('div', { class: 'field' }, h('label', { for: 'x-runs' }, 'Runs'), runs),

@@ -60,13 +60,17 @@ export function renderSession(view, id) {
     message.textContent = err ? (err.message || String(err)) : '';
   }
 
-  async function loadSession() {
-    session = await api.get(`/api/v1/sessions/${id}`);
+  function showMeta() {
     const c = session.config;
-    title.textContent = session.name || `Session ${id}`;
     const world = c.world.kind === 'desk' ? `desk world · ${c.world.scenario}` : c.world.kind === 'rules' ? `rules world · ${c.world.name || 'uploaded'}` : 'uploaded data';
     meta.textContent = `${world} · ${c.learner.mode}${c.learner.reduction !== 'none' ? ' + ' + c.learner.reduction + ' reduction' : ''} · α ${c.learner.alpha} · seed ${c.seed} · ${session.steps} steps`;
-    picture.hidden = c.world.kind !== 'desk';
+  }
+
+  async function loadSession() {
+    session = await api.get(`/api/v1/sessions/${id}`);
+    title.textContent = session.name || `Session ${id}`;
+    showMeta();
+    picture.hidden = session.config.world.kind !== 'desk';
     actionSelect.disabled = doButton.disabled = !session.has_world;
   }
 
@@ -179,6 +183,10 @@ export function renderSession(view, id) {
     if (!history.length || record.step > history[history.length - 1].step) {
       history.push(record);
       drawCharts();
+    }
+    if (session && record.step > session.steps) {
+      session.steps = record.step;
+      showMeta();
     }
     if (refreshQueued) return;
     refreshQueued = true;

@@ -57,7 +57,7 @@ function createForm(onCreated) {
 
   const submit = h('button', { type: 'submit', class: 'primary' }, 'Create session');
   const formError = h('p', { class: 'error form-error', role: 'alert' });
-  const form = h('form', { class: 'create', 'aria-label': 'Create a session' },
+  const form = h('form', { class: 'create', novalidate: true, 'aria-label': 'Create a session' },
     h('h2', {}, 'New session'),
     h('fieldset', {}, h('legend', {}, 'World'), field('Kind', kind, 'world.kind'), desk, rules, data),
     h('fieldset', {}, h('legend', {}, 'Learner'),

@@ -1,0 +1,9 @@
+# Browser tests: playwright-core (npm, tests/web/package.json) driving Debian's chromium
+# headless against the real `rulelab serve`. tools/test.sh installs the npm package first.
+add_test(NAME web.dashboard
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.test.mjs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(web.dashboard PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
+  TIMEOUT 600
+  LABELS browser)
