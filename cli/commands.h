@@ -13,5 +13,6 @@ void AddSimulateCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
 void AddWorldCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace rulelab::cli

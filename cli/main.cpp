@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   rulelab::cli::AddExperimentCommand(app);
   rulelab::cli::AddWorldCommand(app);
   rulelab::cli::AddServeCommand(app);
+  rulelab::cli::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

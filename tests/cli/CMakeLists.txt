@@ -45,3 +45,23 @@ rulelab_cli_test(NAME score_missing_file EXIT 2 STREAM stderr
 rulelab_cli_test(NAME missing_option EXIT 2 STREAM stderr
   MATCH "--rules"
   ARGS score --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat)
+
+# The learner and the worlds from the command line.
+rulelab_cli_test(NAME learn_desktop_json EXIT 0
+  MATCH "\"score\":-40\\.6283"
+  ARGS learn --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat --seed 1 --json)
+rulelab_cli_test(NAME learn_bad_data EXIT 2 STREAM stderr
+  MATCH "bad_data\\.dat:4:[0-9]+: unknown symbol 'flying'"
+  ARGS learn --symbols ${data}/desktop/symbols.dat --data ${bad}/bad_data.dat)
+rulelab_cli_test(NAME render_thesis EXIT 0
+  MATCH "wrote 320x240 front view"
+  ARGS render --scenario thesis --seed 1 --steps 20 --width 320 --height 240 --out ${CMAKE_CURRENT_BINARY_DIR}/frame.png)
+rulelab_cli_test(NAME render_bad_size EXIT 2 STREAM stderr
+  MATCH "width must be in \\[64, 1920\\]"
+  ARGS render --scenario thesis --width 10 --out ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+rulelab_cli_test(NAME render_unknown_scenario EXIT 2 STREAM stderr
+  MATCH "scenario"
+  ARGS render --scenario nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+rulelab_cli_test(NAME experiment_bad_setting EXIT 2 STREAM stderr
+  MATCH "unknown setting 'batch\\+fuzzy'"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --settings batch+fuzzy --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
