@@ -725,10 +725,19 @@ Json LabelsJson(const std::vector<render::LabelAnchor>& anchors) {
 Result<render::RendererPool*> App::Renderers() {
   std::lock_guard<std::mutex> lock(render_mu_);
   if (!renderers_) {
-    auto pool = render::RendererPool::Create(0);
-    if (!pool.ok()) return Error::Internal("the renderer could not start: " + pool.error().message());
+    // Rendering is work, below the HTTP threads' priority. The contexts are made on a worker
+    // so that llvmpipe's own threads, which inherit their creator's priority, run below too.
+    const size_t threads = static_cast<size_t>(render::RendererPool::DefaultSize());
+    render_pool_ = std::make_unique<WorkerPool>(threads, 5);
+    std::promise<Result<std::unique_ptr<render::RendererPool>>> made;
+    auto future = made.get_future();
+    render_pool_->Submit([&made, threads] { made.set_value(render::RendererPool::Create(static_cast<int>(threads))); });
+    auto pool = future.get();
+    if (!pool.ok()) {
+      render_pool_.reset();
+      return Error::Internal("the renderer could not start: " + pool.error().message());
+    }
     renderers_ = std::move(pool).value();
-    render_pool_ = std::make_unique<WorkerPool>(static_cast<size_t>(renderers_->size()));
   }
   return renderers_.get();
 }
@@ -756,6 +765,19 @@ void App::GetSnapshot(const httplib::Request& req, httplib::Response& res) {
   if (!scene) return SendError(res, 422, "semantic_error", "this session's world has no picture (only desk worlds do)");
   auto options = PictureOptions(req, *scene, options_.limits);
   if (!options.ok()) return SendError(res, options.error());
+  // The step and the scene are read together enough: a step published in between only makes
+  // the cache key name the older step for the newer picture once, which the next step replaces.
+  const std::string key = std::to_string(s->steps()) + " " + std::to_string(options.value().width) + " " +
+                          std::to_string(options.value().height) + " " + Param(req, "camera", "front");
+  res.set_header("Cache-Control", "no-store");
+  {
+    std::lock_guard<std::mutex> lock(render_mu_);
+    auto it = pictures_.find(s->id());
+    if (it != pictures_.end() && it->second.key == key) {
+      res.set_header("X-Rulelab-Labels", it->second.labels);
+      return res.set_content(it->second.png, "image/png");
+    }
+  }
   auto pool = Renderers();
   if (!pool.ok()) return SendError(res, pool.error());
   auto done = std::make_shared<std::promise<Result<render::RenderedPng>>>();
@@ -763,8 +785,12 @@ void App::GetSnapshot(const httplib::Request& req, httplib::Response& res) {
   render_pool_->Submit([&, done] { done->set_value(pool.value()->RenderPng(*scene, options.value())); });
   auto png = future.get();
   if (!png.ok()) return SendError(res, png.error());
-  res.set_header("X-Rulelab-Labels", LabelsJson(png.value().anchors).dump());
-  res.set_header("Cache-Control", "no-store");
+  const std::string labels = LabelsJson(png.value().anchors).dump();
+  {
+    std::lock_guard<std::mutex> lock(render_mu_);
+    pictures_[s->id()] = {key, png.value().png, labels};
+  }
+  res.set_header("X-Rulelab-Labels", labels);
   res.set_content(std::move(png.value().png), "image/png");
 }
 

@@ -125,6 +125,14 @@ class App {
   std::mutex render_mu_;
   std::unique_ptr<render::RendererPool> renderers_;
   std::unique_ptr<WorkerPool> render_pool_;
+  // The last picture of each session: the same step, size and camera give the same bytes
+  // (rendering is deterministic), so readers polling a session share one render per step.
+  struct CachedPicture {
+    std::string key;  // "<step> <width> <height> <camera>"
+    std::string png;
+    std::string labels;
+  };
+  std::map<std::string, CachedPicture> pictures_;  // guarded by render_mu_
   EventHub events_;
   Metrics metrics_;
   std::string openapi_;
