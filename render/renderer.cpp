@@ -16,11 +16,11 @@
 namespace rulelab::render {
 namespace {
 
-// Shadow map side: about one texel per pixel across the scene. A 2048 map costs ~3 ms a frame
-// (mostly clearing 16 MB) against ~1.3 ms for 1024, which at 640x480 is already finer than the
-// pixels (docs/renderer.md).
-int ShadowMapSize(int width, int height) { return std::max(width, height) > 1024 ? 2048 : 1024; }
-constexpr int kSamples = 4;  // MSAA: ~5 ms of a 16 ms frame at 640x480 (docs/renderer.md)
+// Shadow map side: at least about one texel per pixel across the scene. 1024 is that up to
+// 1280x720 (a 2048 map looked the same there and made frames 4 to 9 ms slower, mostly clearing
+// 16 MB); 1920x1080 gets 2048 (docs/renderer.md).
+int ShadowMapSize(int width, int height) { return std::max(width, height) > 1280 ? 2048 : 1024; }
+constexpr int kSamples = 4;  // MSAA: about 2 ms of a 16 ms frame at 640x480 (docs/renderer.md)
 constexpr int kInstanceFloats = 14;  // centre 3, rotation 4, size 3, colour 3, kind 1
 constexpr Rgb kBackground{0.86f, 0.88f, 0.91f};    // sRGB, a pale grey-blue
 constexpr Rgb kGroundColour{0.70f, 0.69f, 0.67f};  // sRGB, warm grey

@@ -1,8 +1,6 @@
 #include "render/renderer_pool.h"
 
 #include <algorithm>
-#include <atomic>
-#include <optional>
 #include <thread>
 #include <utility>
 
@@ -66,25 +64,12 @@ Result<std::vector<RenderedPng>> RendererPool::RenderFrames(const std::vector<Sc
                                       std::to_string(scenes.size()),
                                   "frames");
   RULELAB_RETURN_IF_ERROR(ValidateOptions(options));
-
-  // Workers take the next frame index until none is left; the caller is one of them.
-  std::vector<std::optional<Result<RenderedPng>>> results(scenes.size());
-  std::atomic<size_t> next{0};
-  const auto work = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < scenes.size();) results[i].emplace(RenderOne(scenes[i], options));
-  };
-  const size_t helpers = std::min(size_t(size()), scenes.size()) - (scenes.empty() ? 0 : 1);
-  std::vector<std::thread> threads;
-  threads.reserve(helpers);
-  for (size_t k = 0; k < helpers; ++k) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-
   std::vector<RenderedPng> frames;
   frames.reserve(scenes.size());
   for (size_t i = 0; i < scenes.size(); ++i) {
-    if (!results[i]->ok()) return results[i]->error().WithContext("frame " + std::to_string(i));
-    frames.push_back(std::move(*results[i]).value());
+    Result<RenderedPng> frame = RenderOne(scenes[i], options);
+    if (!frame.ok()) return frame.error().WithContext("frame " + std::to_string(i));
+    frames.push_back(std::move(frame).value());
   }
   return frames;
 }

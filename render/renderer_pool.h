@@ -31,9 +31,11 @@ struct RenderedPng {
 // REQUIRES: no call is in progress when the pool is destroyed.
 class RendererPool {
  public:
-  // The number of cores (std::thread::hardware_concurrency), in [1, 8]. More contexts than
-  // cores do not render faster: llvmpipe already spreads each frame over every core. Past 8
-  // each context would only add memory (its render targets and compiled shaders).
+  // The number of cores (std::thread::hardware_concurrency), in [1, 8], so that as many
+  // requests as there are cores are drawn at once instead of queueing. That buys concurrency,
+  // not throughput: llvmpipe already spreads each frame over every core, and on 2 cores two
+  // frames drawn at once took 27 % longer in all than one after the other (docs/renderer.md).
+  // Past 8 each context would only add memory (its render targets and compiled shaders).
   static int DefaultSize();
 
   // Creates `size` renderers; 0 means DefaultSize(). Fails with InvalidArgument (field
@@ -49,16 +51,17 @@ class RendererPool {
   // Renderer::Render and EncodePng fail; invalid options fail at once, without waiting.
   Result<RenderedPng> RenderPng(const Scene& scene, const RenderOptions& options);
 
-  // Renders and encodes `scenes` in order, e.g. the frames of an action's replay, on up to
-  // size() renderers at once (borrowed frame by frame, so other callers are not starved).
+  // Renders and encodes `scenes` one after the other on the calling thread, e.g. the frames
+  // of an action's replay, borrowing a renderer for each frame so that other callers wait at
+  // most one frame. (Spreading the frames over several renderers was slower: see DefaultSize.)
   // The result has one entry per scene, identical to what RenderPng gives for it. Fails with
   // InvalidArgument (field "frames") for more than kMaxReplayFrames scenes; otherwise with
-  // the error of the first frame that fails, prefixed by "frame <index>".
+  // the error of the first frame that fails, prefixed by "frame <index>", at once.
   Result<std::vector<RenderedPng>> RenderFrames(const std::vector<Scene>& scenes, const RenderOptions& options);
 
  private:
   explicit RendererPool(std::vector<std::unique_ptr<Renderer>> renderers);
-  // Renders on a borrowed renderer, returned before the PNG is encoded.
+  // Renders on a borrowed renderer, given back before the PNG is encoded.
   Result<RenderedPng> RenderOne(const Scene& scene, const RenderOptions& options);
   Renderer* Acquire();
   void Release(Renderer* renderer);

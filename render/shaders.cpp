@@ -82,7 +82,7 @@ const vec3 kBounce = vec3(0.17, 0.16, 0.15);
 
 // Percentage-closer filtering by the sampler: a shadow lookup with linear filtering blends the
 // comparisons of four texels. With about one texel per pixel that already gives antialiased
-// shadow edges; four offset lookups looked the same and cost a quarter of the frame.
+// shadow edges; four offset lookups looked the same and made a 1280x720 frame 14 % slower.
 float SunVisibility() { return texture(u_shadow_map, v_shadow); }
 
 // 1 inside a face, falling to 0.55 over the last pixel or two before a cuboid's edge. The

@@ -4,6 +4,7 @@
 #include "render/renderer_pool.h"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <filesystem>
@@ -202,8 +203,8 @@ Result<std::unique_ptr<App>> App::Create(const ServerOptions& options) {
   if (auto text = prada::ReadFile(options.openapi_path); text.ok()) app->openapi_ = std::move(text).value();
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
   // Learning runs below the HTTP threads' priority: reads stay fast while sessions step.
-  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, 5);
-  app->experiments_pool_ = std::make_unique<WorkerPool>(1, 10);
+  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, 19);
+  app->experiments_pool_ = std::make_unique<WorkerPool>(1, 19);
   RULELAB_RETURN_IF_ERROR(app->RestoreAll());
   app->http_ = std::make_unique<httplib::Server>();
   app->RegisterRoutes();
@@ -295,6 +296,19 @@ void App::RegisterRoutes() {
   s.set_payload_max_length(options_.limits.max_body_bytes);
   s.set_read_timeout(10, 0);
   s.set_write_timeout(10, 0);
+  // The default closes a connection after 5 requests: a polling dashboard would reconnect
+  // every half second. Idle connections still close after the keep-alive timeout (5 s).
+  s.set_keep_alive_max_count(1000);
+  // Debian's cpp-httplib is compiled with a listen backlog of 5 and binds with SO_REUSEPORT.
+  // A burst of connections (50 clients, a dashboard opening its streams) overflows such a
+  // backlog; the kernel drops the SYNs and clients retry a whole second later. So keep the
+  // listening socket and widen its backlog after binding (Bind). And no SO_REUSEPORT: a second
+  // server on the same port must fail to start, not silently take half the connections.
+  s.set_socket_options([this](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);  // restart over TIME_WAIT
+    listen_socket_ = sock;
+  });
 
   // Authorisation of mutating requests, before routing.
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
@@ -400,6 +414,8 @@ Result<int> App::Bind() {
     return Error::Io("cannot listen on " + options_.host + ":" + std::to_string(options_.port));
   }
   if (port < 0) return Error::Io("cannot listen on " + options_.host);
+  // Linux takes a second listen() on a listening socket as a new backlog.
+  if (listen_socket_ >= 0) ::listen(listen_socket_, SOMAXCONN);
   return port;
 }
 
@@ -648,8 +664,8 @@ void App::GetHistory(const httplib::Request& req, httplib::Response& res) {
   if (!s) return;
   auto format = FormatParam(req, {"json", "csv"});
   if (!format.ok()) return SendError(res, format.error());
-  const auto history = s->History();
   if (format.value() == "csv") {
+    const auto history = s->History();
     std::string csv = "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules\n";
     char buf[256];
     for (const auto& r : history) {
@@ -660,9 +676,8 @@ void App::GetHistory(const httplib::Request& req, httplib::Response& res) {
     }
     return res.set_content(csv, "text/csv");
   }
-  Json list = Json::array();
-  for (const auto& r : history) list.push_back(ToJson(r));
-  SendJson(res, 200, {{"history", list}});
+  res.status = 200;
+  res.set_content("{\"history\":" + s->HistoryJson() + "}", "application/json");
 }
 
 void App::GetExperiences(const httplib::Request& req, httplib::Response& res) {

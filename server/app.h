@@ -118,6 +118,7 @@ class App {
   ServerOptions options_;
   std::unique_ptr<Store> store_;
   std::unique_ptr<httplib::Server> http_;
+  int listen_socket_ = -1;  // the bound socket, kept to widen its backlog
   std::unique_ptr<WorkerPool> steps_pool_;
   std::unique_ptr<WorkerPool> experiments_pool_;
   // Pictures: OSMesa renderers, made on the first request for one, and the threads that use them.

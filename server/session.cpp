@@ -181,12 +181,12 @@ HistoryRecord Session::Learn(const Experience& e, const std::string& action_text
   return r;
 }
 
-Status Session::Persist(const HistoryRecord& r, const Experience& e) {
+Status Session::Persist(const HistoryRecord& r, const std::string& record_json, const Experience& e) {
   StoredStep s;
   s.step = r.step;
   s.action = r.action;
   s.experience = api::ToJson(*vocabulary_, e).dump();
-  s.record = ToJson(r).dump();
+  s.record = record_json;
   s.agent_rng = RngJson(agent_rng_).dump();
   std::optional<std::string> snapshot;
   if (env_.limits.snapshot_interval > 0 && r.step % env_.limits.snapshot_interval == 0) {
@@ -195,13 +195,19 @@ Status Session::Persist(const HistoryRecord& r, const Experience& e) {
   return env_.store->AppendStep(id_, s, snapshot);
 }
 
-void Session::Publish(const HistoryRecord& r, Experience e) {
+void Session::AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json) {
+  history_.push_back(r);
+  if (!history_json_.empty()) history_json_ += ',';
+  history_json_ += record_json;
+}
+
+void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e) {
   RuleSet rules = learner_->rules();
   std::vector<GroundAtom> actions = world_ ? world_->Actions() : std::vector<GroundAtom>{};
   std::optional<Scene> scene = world_ ? world_->SceneNow() : std::nullopt;
   std::vector<Scene> frames = world_ ? world_->ReplayFrames() : std::vector<Scene>{};
   std::lock_guard<std::mutex> lock(mu_);
-  history_.push_back(r);
+  AppendHistoryLocked(r, record_json);
   state_ = world_ ? world_->state() : e.post;
   experiences_.push_back(std::move(e));
   rules_ = std::move(rules);
@@ -224,11 +230,12 @@ Result<HistoryRecord> Session::Step(const std::optional<GroundAtom>& action) {
   }
   const double world_seconds = Seconds(t0);
   HistoryRecord r = Learn(e, ToString(*vocabulary_, e.action), world_seconds);
-  if (Status s = Persist(r, e); !s.ok()) {
+  const std::string record_json = ToJson(r).dump();
+  if (Status s = Persist(r, record_json, e); !s.ok()) {
     failed_ = true;
     return s.error();
   }
-  Publish(r, std::move(e));
+  Publish(r, record_json, std::move(e));
   return r;
 }
 
@@ -261,7 +268,7 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
     RULELAB_ASSIGN_OR_RETURN(Rng::State rng, RngFromJson(api::Json::parse(s.agent_rng, nullptr, false)));
     agent_rng_.SetState(rng);
     std::lock_guard<std::mutex> lock(mu_);
-    history_.push_back(r);
+    AppendHistoryLocked(r, ToJson(r).dump());
     experiences_.push_back(e);
   }
   std::lock_guard<std::mutex> lock(mu_);
@@ -280,6 +287,11 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
 std::vector<HistoryRecord> Session::History() const {
   std::lock_guard<std::mutex> lock(mu_);
   return history_;
+}
+
+std::string Session::HistoryJson() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return '[' + history_json_ + ']';
 }
 
 size_t Session::NumExperiences() const {

@@ -91,6 +91,9 @@ class Session {
 
   // Published views (thread-safe copies).
   std::vector<HistoryRecord> History() const;
+  // The history as the JSON array text `[{...},...]`; each record is serialised once, when its
+  // step is published, so reading a long history under load costs a copy, not a rebuild.
+  std::string HistoryJson() const;
   size_t NumExperiences() const;
   std::vector<Experience> Experiences(size_t offset, size_t limit) const;
   State CurrentState() const;
@@ -103,8 +106,9 @@ class Session {
  private:
   Session() = default;
   HistoryRecord Learn(const Experience& e, const std::string& action_text, double world_seconds);
-  Status Persist(const HistoryRecord& r, const Experience& e);
-  void Publish(const HistoryRecord& r, Experience e);
+  Status Persist(const HistoryRecord& r, const std::string& record_json, const Experience& e);
+  void Publish(const HistoryRecord& r, const std::string& record_json, Experience e);
+  void AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json);
 
   std::string id_;
   api::SessionRequest request_;
@@ -125,6 +129,7 @@ class Session {
   // Published, guarded by mu_.
   mutable std::mutex mu_;
   std::vector<HistoryRecord> history_;
+  std::string history_json_;  // the records' JSON texts, comma-separated
   std::vector<Experience> experiences_;
   State state_;
   RuleSet rules_;

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <ctime>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "render/renderer.h"
@@ -95,21 +96,44 @@ void BM_EncodePng(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodePng)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Action replay: 20 frames (2 s of settling at 10 frames per second) at 640x480, on a pool of
-// state.range(0) renderers; time per whole replay.
-void BM_ReplayFrames(benchmark::State& state) {
-  std::unique_ptr<RendererPool> pool = RendererPool::Create(int(state.range(0))).value();
+// 20 frames of the desk with a block falling onto it (2 s of settling at 10 frames per second).
+std::vector<Scene> FallingBlockFrames() {
   std::vector<Scene> frames;
   for (int k = 0; k < 20; ++k) {
     Scene s = testing::DeskScene();
     testing::AddBlock(s, 69, 0.05f, 0.20f, testing::kBlock + 0.2f * float(19 - k) / 19.0f, PaletteColour(6));
     frames.push_back(std::move(s));
   }
+  return frames;
+}
+
+// Action replay: those 20 frames at 640x480 through RendererPool::RenderFrames; time per replay.
+void BM_ReplayFrames(benchmark::State& state) {
+  std::unique_ptr<RendererPool> pool = RendererPool::Create().value();
+  const std::vector<Scene> frames = FallingBlockFrames();
   const RenderOptions o = DeskOptions(frames[0], 640, 480);
   (void)pool->RenderFrames(frames, o);
   TimeFrames(state, [&] { benchmark::DoNotOptimize(pool->RenderFrames(frames, o).value().data()); });
 }
-BENCHMARK(BM_ReplayFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReplayFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Two sessions asking for snapshots at the same time: two threads each render and encode 10 of
+// those frames at 640x480 through one pool of state.range(0) renderers; time per 20 frames.
+void BM_ConcurrentSnapshots(benchmark::State& state) {
+  std::unique_ptr<RendererPool> pool = RendererPool::Create(int(state.range(0))).value();
+  const std::vector<Scene> frames = FallingBlockFrames();
+  const RenderOptions o = DeskOptions(frames[0], 640, 480);
+  const auto session = [&](size_t first) {
+    for (size_t i = first; i < frames.size(); i += 2) benchmark::DoNotOptimize(pool->RenderPng(frames[i], o).value().png.data());
+  };
+  session(0);
+  TimeFrames(state, [&] {
+    std::thread other(session, 1);
+    session(0);
+    other.join();
+  });
+}
+BENCHMARK(BM_ConcurrentSnapshots)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace rulelab::render

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     }
   }
   Samples steps, histories, snapshots;
+  const auto start = std::chrono::steady_clock::now();
   std::atomic<bool> stop{false};
   std::vector<std::thread> threads;
   for (int s = 0; s < sessions; ++s) {
@@ -95,7 +96,12 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         auto r = picture ? c.Get("/api/v1/sessions/" + id + "/snapshot.png?width=320&height=240")
                          : c.Get("/api/v1/sessions/" + id + "/history");
-        (picture ? snapshots : histories).Add(Ms(t0), r);
+        const double ms = Ms(t0);
+        (picture ? snapshots : histories).Add(ms, r);
+        if (!picture && ms > 100) {
+          std::fprintf(stderr, "slow history: %.0f ms at %.2f s\n", ms,
+                       std::chrono::duration<double>(t0 - start).count());
+        }
         std::this_thread::sleep_until(t0 + std::chrono::milliseconds(interval_ms));
       }
     });
