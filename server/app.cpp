@@ -118,6 +118,7 @@ Json SessionSummary(const Session& s) {
   if (!s.request().name.empty()) j["name"] = s.request().name;
   if (auto left = s.StepsLeft()) j["steps_left"] = *left;
   if (s.failed()) j["failed"] = true;
+  if (auto last = s.LastStep()) j["last_step"] = ToJson(*last);
   return j;
 }
 
@@ -503,10 +504,7 @@ void App::ListSessions(const httplib::Request&, httplib::Response& res) {
 void App::GetSession(const httplib::Request& req, httplib::Response& res) {
   auto s = SessionOr404(req, res);
   if (!s) return;
-  Json j = SessionSummary(*s);
-  const auto history = s->History();
-  if (!history.empty()) j["last_step"] = ToJson(history.back());
-  SendJson(res, 200, j);
+  SendJson(res, 200, SessionSummary(*s));
 }
 
 void App::DeleteSession(const httplib::Request& req, httplib::Response& res) {
@@ -647,16 +645,15 @@ void App::GetRules(const httplib::Request& req, httplib::Response& res) {
   if (!s) return;
   auto format = FormatParam(req, {"json", "prada", "text"});
   if (!format.ok()) return SendError(res, format.error());
-  const RuleSet rules = s->Rules();
+  const Session::PublishedRules published = s->RulesWithStep();
+  const RuleSet& rules = published.rules;
   if (format.value() == "prada") return res.set_content(prada::WriteRules(s->vocabulary(), rules), "text/plain");
   if (format.value() == "text") return res.set_content(FormatRuleSet(s->vocabulary(), rules), "text/plain");
-  const auto history = s->History();
-  Json changed = history.empty() ? Json::array() : Json(history.back().changed_rules);
   Json j = api::ToJson(s->vocabulary(), rules);
   Json texts = Json::array();
   for (const Rule& r : rules.rules) texts.push_back(FormatRule(s->vocabulary(), r));
-  SendJson(res, 200, {{"step", s->steps()}, {"rules", j["rules"]}, {"default_rule", j["default_rule"]},
-                      {"changed", changed}, {"text", texts}});
+  SendJson(res, 200, {{"step", published.step}, {"rules", j["rules"]}, {"default_rule", j["default_rule"]},
+                      {"changed", published.changed}, {"text", texts}});
 }
 
 void App::GetHistory(const httplib::Request& req, httplib::Response& res) {

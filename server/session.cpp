@@ -289,6 +289,12 @@ std::vector<HistoryRecord> Session::History() const {
   return history_;
 }
 
+std::optional<HistoryRecord> Session::LastStep() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (history_.empty()) return std::nullopt;
+  return history_.back();
+}
+
 std::string Session::HistoryJson() const {
   std::lock_guard<std::mutex> lock(mu_);
   return '[' + history_json_ + ']';
@@ -314,6 +320,13 @@ State Session::CurrentState() const {
 RuleSet Session::Rules() const {
   std::lock_guard<std::mutex> lock(mu_);
   return rules_;
+}
+
+Session::PublishedRules Session::RulesWithStep() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  PublishedRules p{rules_, static_cast<int64_t>(history_.size()), {}};
+  if (!history_.empty()) p.changed = history_.back().changed_rules;
+  return p;
 }
 
 std::vector<GroundAtom> Session::Actions() const {

@@ -94,10 +94,19 @@ class Session {
   // The history as the JSON array text `[{...},...]`; each record is serialised once, when its
   // step is published, so reading a long history under load costs a copy, not a rebuild.
   std::string HistoryJson() const;
+  std::optional<HistoryRecord> LastStep() const;  // none before the first step
   size_t NumExperiences() const;
   std::vector<Experience> Experiences(size_t offset, size_t limit) const;
   State CurrentState() const;
   RuleSet Rules() const;
+  // The rules with the step that produced them and which of them that step made new, read
+  // together so they always agree.
+  struct PublishedRules {
+    RuleSet rules;
+    int64_t step = 0;
+    std::vector<int> changed;
+  };
+  PublishedRules RulesWithStep() const;
   std::vector<GroundAtom> Actions() const;  // the valid actions now (none for data sessions)
   std::optional<Scene> CurrentScene() const;
   std::vector<Scene> LastActionFrames() const;

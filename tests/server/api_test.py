@@ -92,7 +92,13 @@ class SessionTest(ServerTest):
         _, listing = self.server.json("GET", "/api/v1/sessions", expect=200)
         CONTRACT.validate("GET", "/api/v1/sessions", 200, listing)
         self.assertIn(sid, [s["id"] for s in listing["sessions"]])
+        self.assertNotIn("last_step", [s for s in listing["sessions"] if s["id"] == sid][0])
+        _, step = self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+        _, listing = self.server.json("GET", "/api/v1/sessions", expect=200)
+        CONTRACT.validate("GET", "/api/v1/sessions", 200, listing)
+        self.assertEqual([s for s in listing["sessions"] if s["id"] == sid][0]["last_step"], step["step"])
         _, one = self.server.json("GET", f"/api/v1/sessions/{sid}", expect=200)
+        self.assertEqual(one["last_step"], step["step"])
         CONTRACT.validate("GET", "/api/v1/sessions/{id}", 200, one)
         self.assertEqual(one["config"]["learner"]["mode"], "incremental")  # the session default
         self.assertEqual(one["config"]["learner"]["reduction"], "exact")

@@ -67,7 +67,7 @@ async function imageBytes(selector) {
 test('create a desk session, step, see the picture change and rules appear', async () => {
   await page.goto(`${base}/#/`);
   await page.getByRole('heading', { name: 'New session' }).waitFor();
-  await page.screenshot({ path: join(ARTIFACTS, 'sessions.png') });
+  await page.screenshot({ path: join(ARTIFACTS, 'sessions-empty.png') });
   await page.getByLabel('Name').fill('browser test');
   await page.getByRole('button', { name: 'Create session' }).click();
   await page.waitForURL(/#\/sessions\/s\d+$/);
@@ -94,6 +94,12 @@ test('create a desk session, step, see the picture change and rules appear', asy
   assert.ok(!before.equals(after), 'the picture changed after the steps');
   assert.ok(await page.locator('.charts canvas').count() >= 4, 'four charts are drawn');
   await page.screenshot({ path: join(ARTIFACTS, 'session-after-steps.png'), fullPage: true });
+  // The list shows the session with its steps, score and rules.
+  await page.getByRole('link', { name: 'Sessions' }).click();
+  const row = page.locator('.session-list li', { hasText: 'browser test' });
+  await row.waitFor();
+  assert.match(await row.textContent(), /desk: thesis · incremental \+ exact · seed 1.*\d+ steps · score -?\d/);
+  await page.screenshot({ path: join(ARTIFACTS, 'sessions.png') });
 });
 
 test('the API\'s validation messages appear next to the field', async () => {

@@ -34,16 +34,17 @@ export function lineChart(container, { title, series, yLabel, height = 200, logY
 }
 
 // Mean ± SD per setting. `settings` are names; data per setting is {steps, mean, sd}.
-export function bandChart(container, { title, settings, yLabel, height = 260 }) {
+// `nonNegative` clips the band at zero for quantities that cannot be negative (times).
+export function bandChart(container, { title, settings, yLabel, height = 260, nonNegative = false }) {
   const series = [{ label: 'step' }];
   const bands = [];
   settings.forEach((name, i) => {
     const color = PALETTE[i % PALETTE.length];
     const mean = series.length;
     series.push({ label: name, stroke: color, width: 2, points: { show: false } });
-    series.push({ label: `${name} +sd`, stroke: 'transparent', points: { show: false }, legend: { show: false } });
-    series.push({ label: `${name} −sd`, stroke: 'transparent', points: { show: false }, legend: { show: false } });
-    bands.push({ series: [mean + 1, mean + 2], fill: fade(color, 0.15) });
+    series.push({ label: `${name} +sd`, stroke: 'transparent', points: { show: false } });
+    series.push({ label: `${name} −sd`, stroke: 'transparent', points: { show: false } });
+    bands.push({ series: [mean + 1, mean + 2], fill: fade(color, 0.1) });
   });
   const opts = {
     title,
@@ -56,13 +57,18 @@ export function bandChart(container, { title, settings, yLabel, height = 260 }) 
     legend: { live: true },
   };
   const plot = new uPlot(opts, [[], ...series.slice(1).map(() => [])], container);
+  // uPlot lists every series in the legend; the band edges are not worth a row each.
+  plot.root.querySelectorAll('.u-legend .u-series').forEach((row, i) => {
+    if (i > 0 && (i - 1) % 3 !== 0) row.style.display = 'none';
+  });
   fit(plot, container, height);
+  const lower = (m, sd) => (nonNegative ? Math.max(0, m - sd) : m - sd);
   return {
     setData(perSetting) {
       const steps = perSetting[0]?.steps ?? [];
       const cols = [steps];
       for (const s of perSetting) {
-        cols.push(s.mean, s.mean.map((m, k) => m + s.sd[k]), s.mean.map((m, k) => m - s.sd[k]));
+        cols.push(s.mean, s.mean.map((m, k) => m + s.sd[k]), s.mean.map((m, k) => lower(m, s.sd[k])));
       }
       plot.setData(cols);
     },

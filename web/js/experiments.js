@@ -118,7 +118,7 @@ export function renderExperiment(view, id) {
       const points = summary.summary[s];
       return { steps: points.map((p) => p.step), mean: points.map((p) => scale * p[`mean_${key}`]), sd: points.map((p) => scale * p[`sd_${key}`]) };
     });
-    bandChart(runtime, { title: 'Learning time per step', settings: summary.settings, yLabel: 'ms' }).setData(per('seconds', 1e3));
+    bandChart(runtime, { title: 'Learning time per step', settings: summary.settings, yLabel: 'ms', nonNegative: true }).setData(per('seconds', 1e3));
     bandChart(score, { title: 'Score', settings: summary.settings, yLabel: 'score' }).setData(per('score', 1));
   }
 
