@@ -1,6 +1,8 @@
 // Worlds named by a short spec string, as the CLI and the server take them:
 //   rules:<symbols>,<rules>,<state>   the rules world of a true rule set (rules_world.h)
 //   rules:<dir>                       the same with <dir>/symbols.dat, rules.dat, state.dat
+//   desk:<scenario>                   the Bullet desk world of a built-in scenario (thesis,
+//                                     tower, balls; data/scenarios/) or of a scenario .json file
 // It lives in api/ because some worlds are described by JSON files (desk scenarios).
 #pragma once
 

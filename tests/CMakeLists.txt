@@ -3,6 +3,10 @@
 # the top level when RULELAB_BUILD_FUZZERS=ON.
 include(GoogleTest)
 
+# OSMesa itself leaks a little per context; lsan.supp says what and why. Every test that may
+# render gets this environment. LSAN_OPTIONS only matters in the Sanitize build.
+set(RULELAB_LSAN_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
 add_executable(rulelab_engine_tests
   engine/logic/state_test.cpp
   engine/logic/vocabulary_test.cpp

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     threads.emplace_back([&, s] {
       httplib::Client c("127.0.0.1", port);
       c.set_keep_alive(true);
+      c.set_tcp_nodelay(true);  // as curl and browsers do: else a POST's body waits ~40 ms (Nagle)
       while (!stop) {
         const auto t0 = std::chrono::steady_clock::now();
         auto r = c.Post("/api/v1/sessions/" + ids[static_cast<size_t>(s)] + "/steps", "{}", "application/json");
@@ -89,6 +90,7 @@ int main(int argc, char** argv) {
     threads.emplace_back([&, k] {
       httplib::Client c("127.0.0.1", port);
       c.set_keep_alive(true);
+      c.set_tcp_nodelay(true);  // as curl and browsers do: else a POST's body waits ~40 ms (Nagle)
       size_t i = static_cast<size_t>(k);
       while (!stop) {
         const std::string& id = ids[i++ % ids.size()];

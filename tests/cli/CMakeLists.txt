@@ -13,6 +13,8 @@ function(rulelab_cli_test)
   add_test(NAME cli.${T_NAME}
            COMMAND ${CMAKE_COMMAND} -DRULELAB=$<TARGET_FILE:rulelab> "-DARGS=${joined}" -DEXPECT_EXIT=${T_EXIT}
                    "-DEXPECT_OUTPUT=${T_MATCH}" -DEXPECT_STREAM=${T_STREAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  # `rulelab render` creates an OSMesa context; OSMesa's own leaks are suppressed (tests/lsan.supp).
+  set_tests_properties(cli.${T_NAME} PROPERTIES ENVIRONMENT "${RULELAB_LSAN_ENVIRONMENT}")
 endfunction()
 
 rulelab_cli_test(NAME score_desktop_json EXIT 0

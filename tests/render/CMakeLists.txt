@@ -12,7 +12,6 @@ target_link_libraries(rulelab_render_tests PRIVATE rulelab_render GTest::gtest_m
 target_compile_definitions(rulelab_render_tests PRIVATE
   RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RULELAB_RENDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-# OSMesa itself leaks a little per context; lsan.supp says what and why. LSAN_OPTIONS only
-# matters in the Sanitize build.
+# OSMesa's own leaks are suppressed (tests/lsan.supp).
 gtest_discover_tests(rulelab_render_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  PROPERTIES ENVIRONMENT "${RULELAB_LSAN_ENVIRONMENT}")
