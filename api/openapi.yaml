@@ -209,6 +209,10 @@ paths:
     parameters:
       - {$ref: "#/components/parameters/Id"}
       - {name: format, in: query, schema: {type: string, enum: [json, csv], default: json}}
+      - name: since
+        in: query
+        description: Only the steps after this one (a polling client passes the last step it has).
+        schema: {type: integer, minimum: 0, default: 0}
     get:
       summary: Per step, the score, learning time, experiences seen and stored, and rules.
       responses:

@@ -204,8 +204,8 @@ Result<std::unique_ptr<App>> App::Create(const ServerOptions& options) {
   if (auto text = prada::ReadFile(options.openapi_path); text.ok()) app->openapi_ = std::move(text).value();
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
   // Learning runs below the HTTP threads' priority: reads stay fast while sessions step.
-  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, 19);
-  app->experiments_pool_ = std::make_unique<WorkerPool>(1, 19);
+  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, WorkerPool::kIdle);
+  app->experiments_pool_ = std::make_unique<WorkerPool>(1, WorkerPool::kIdle);
   RULELAB_RETURN_IF_ERROR(app->RestoreAll());
   app->http_ = std::make_unique<httplib::Server>();
   app->RegisterRoutes();
@@ -661,8 +661,10 @@ void App::GetHistory(const httplib::Request& req, httplib::Response& res) {
   if (!s) return;
   auto format = FormatParam(req, {"json", "csv"});
   if (!format.ok()) return SendError(res, format.error());
+  auto since = IntParam(req, "since", 0, 0, 1LL << 40);
+  if (!since.ok()) return SendError(res, since.error());
   if (format.value() == "csv") {
-    const auto history = s->History();
+    const auto history = s->History(since.value());
     std::string csv = "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules\n";
     char buf[256];
     for (const auto& r : history) {
@@ -673,8 +675,11 @@ void App::GetHistory(const httplib::Request& req, httplib::Response& res) {
     }
     return res.set_content(csv, "text/csv");
   }
+  // Long histories are hundreds of kB: moved into the response, not copied again (set_content copies).
+  std::string body = "{\"history\":" + s->HistoryJson(since.value()) + "}";
   res.status = 200;
-  res.set_content("{\"history\":" + s->HistoryJson() + "}", "application/json");
+  res.body = std::move(body);
+  res.set_header("Content-Type", "application/json");
 }
 
 void App::GetExperiences(const httplib::Request& req, httplib::Response& res) {

@@ -1,5 +1,6 @@
 #include "server/session.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "api/learner_json.h"
@@ -198,6 +199,7 @@ Status Session::Persist(const HistoryRecord& r, const std::string& record_json, 
 void Session::AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json) {
   history_.push_back(r);
   if (!history_json_.empty()) history_json_ += ',';
+  history_json_starts_.push_back(history_json_.size());
   history_json_ += record_json;
 }
 
@@ -284,9 +286,10 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
   return Status::Ok();
 }
 
-std::vector<HistoryRecord> Session::History() const {
+std::vector<HistoryRecord> Session::History(int64_t since) const {
   std::lock_guard<std::mutex> lock(mu_);
-  return history_;
+  const size_t from = static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size())));
+  return {history_.begin() + static_cast<std::ptrdiff_t>(from), history_.end()};
 }
 
 std::optional<HistoryRecord> Session::LastStep() const {
@@ -295,9 +298,16 @@ std::optional<HistoryRecord> Session::LastStep() const {
   return history_.back();
 }
 
-std::string Session::HistoryJson() const {
+std::string Session::HistoryJson(int64_t since) const {
   std::lock_guard<std::mutex> lock(mu_);
-  return '[' + history_json_ + ']';
+  const size_t from = static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size())));
+  if (from == history_.size()) return "[]";
+  std::string text;
+  text.reserve(history_json_.size() - history_json_starts_[from] + 2);
+  text += '[';
+  text.append(history_json_, history_json_starts_[from]);
+  text += ']';
+  return text;
 }
 
 size_t Session::NumExperiences() const {

@@ -90,10 +90,12 @@ class Session {
   bool failed() const { return failed_.load(); }
 
   // Published views (thread-safe copies).
-  std::vector<HistoryRecord> History() const;
-  // The history as the JSON array text `[{...},...]`; each record is serialised once, when its
+  // The records of the steps after `since` (all of them for 0): steps are numbered from 1 and
+  // record i is step i + 1, so a client that polls with the last step it has gets only news.
+  std::vector<HistoryRecord> History(int64_t since = 0) const;
+  // The same as the JSON array text `[{...},...]`; each record is serialised once, when its
   // step is published, so reading a long history under load costs a copy, not a rebuild.
-  std::string HistoryJson() const;
+  std::string HistoryJson(int64_t since = 0) const;
   std::optional<HistoryRecord> LastStep() const;  // none before the first step
   size_t NumExperiences() const;
   std::vector<Experience> Experiences(size_t offset, size_t limit) const;
@@ -139,6 +141,7 @@ class Session {
   mutable std::mutex mu_;
   std::vector<HistoryRecord> history_;
   std::string history_json_;  // the records' JSON texts, comma-separated
+  std::vector<size_t> history_json_starts_;  // where each record's text starts in history_json_
   std::vector<Experience> experiences_;
   State state_;
   RuleSet rules_;

@@ -124,6 +124,18 @@ class SessionTest(ServerTest):
         _, history = self.server.json("GET", f"/api/v1/sessions/{sid}/history", expect=200)
         CONTRACT.validate("GET", "/api/v1/sessions/{id}/history", 200, history)
         self.assertEqual([r["step"] for r in history["history"]], list(range(1, 33)))
+        # A polling client asks only for the steps after the last one it has.
+        _, news = self.server.json("GET", f"/api/v1/sessions/{sid}/history?since=29", expect=200)
+        CONTRACT.validate("GET", "/api/v1/sessions/{id}/history", 200, news)
+        self.assertEqual(news["history"], history["history"][29:])
+        self.assertEqual(self.server.json("GET", f"/api/v1/sessions/{sid}/history?since=32", expect=200)[1], {"history": []})
+        self.assertEqual(self.server.json("GET", f"/api/v1/sessions/{sid}/history?since=500", expect=200)[1], {"history": []})
+        status, _, csv = self.server.request("GET", f"/api/v1/sessions/{sid}/history?format=csv&since=30")
+        self.assertEqual([line.split(",")[0] for line in csv.decode().strip().splitlines()[1:]], ["31", "32"])
+        for bad in ("-1", "two", "1.5", ""):
+            status, _, body = self.server.request("GET", f"/api/v1/sessions/{sid}/history?since={bad}")
+            self.assertEqual(status, 400, bad)
+            self.assertIn("since", json.loads(body)["error"]["message"])
 
     def test_reads_in_every_format(self):
         sid = self.create()
@@ -470,7 +482,7 @@ class FuzzTest(ServerTest):
                 body = None
             path = rng.choice(paths) if kind != 3 else rng.choice([
                 f"/api/v1/sessions/{sid}/experiences?limit=-3", f"/api/v1/sessions/{sid}/rules?format=%00",
-                "/api/v1/sessions/%2e%2e", "/api/v1/jobs/" + "x" * 100, f"/api/v1/sessions/{sid}/history?format=bin",
+                "/api/v1/sessions/%2e%2e", "/api/v1/jobs/" + "x" * 100, f"/api/v1/sessions/{sid}/history?format=bin", f"/api/v1/sessions/{sid}/history?since=-4",
                 "/api/v1/experiments/nope?format=csv", "/api/v1/sessions/s1/unknown"])
             method = "POST" if kind != 3 else "GET"
             status, _, content = self.server.request(method, path, raw=body if body is not None else None,
