@@ -684,7 +684,12 @@ components:
       properties:
         id: {type: string}
         created: {type: number}
-        status: {type: string, enum: [running, done, cancelled, failed]}
+        status:
+          type: string
+          enum: [running, done, cancelled, failed]
+          description: >-
+            An experiment the server was stopped or killed under runs again from its request when
+            the server starts; its results are the same. `cancelled` is only ever a client's DELETE.
         runs_done: {type: integer, minimum: 0}
         runs: {type: integer, minimum: 0}
         request: {type: object}

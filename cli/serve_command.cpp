@@ -33,6 +33,11 @@ void AddServeCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-body", s.limits.max_body_bytes, "request body size limit in bytes")->capture_default_str();
   cmd->add_option("--threads", s.http_threads, "HTTP threads (each open event stream holds one)")->capture_default_str();
+  cmd->add_option("--learn-priority", s.learn_priority,
+                  "idle: learning uses only cores requests and other work of this terminal session leave; "
+                  "low: nice 19; normal")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"idle", "low", "normal"}));
   cmd->add_flag("--demo", opt->demo, "create the demo session (thesis scenario, incremental + exact) if there is none");
   cmd->add_flag("--routes", opt->routes, "print the API's routes and exit");
   cmd->callback([opt]() {

@@ -1,6 +1,11 @@
 #include "render/renderer_pool.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <future>
 #include <thread>
 #include <utility>
 
@@ -11,42 +16,65 @@ int RendererPool::DefaultSize() {
   return int(std::clamp(cores, 1u, 8u));
 }
 
-Result<std::unique_ptr<RendererPool>> RendererPool::Create(int size) {
+Result<std::unique_ptr<RendererPool>> RendererPool::Create(int size, int nice) {
   if (size < 0 || size > kMaxPoolSize)
     return Error::InvalidArgument("pool size must be in [0, 64] (0: one renderer per core)", "size");
+  if (nice < 0 || nice > 19) return Error::InvalidArgument("nice must be in [0, 19]", "nice");
   if (size == 0) size = DefaultSize();
-  std::vector<std::unique_ptr<Renderer>> renderers;
+  std::unique_ptr<RendererPool> pool(new RendererPool());
   for (int i = 0; i < size; ++i) {
-    RULELAB_ASSIGN_OR_RETURN(auto renderer, Renderer::Create());
-    renderers.push_back(std::move(renderer));
+    // Shared, so that the promise outlives set_value even when the waiter returns at once.
+    auto made = std::make_shared<std::promise<Status>>();
+    std::future<Status> result = made->get_future();
+    pool->threads_.emplace_back([p = pool.get(), nice, made] {
+      p->Serve(nice, [made](Status s) { made->set_value(std::move(s)); });
+    });
+    // A renderer that cannot be made stops the pool; the destructor joins the threads so far.
+    if (Status s = result.get(); !s.ok()) return s.error();
   }
-  return std::unique_ptr<RendererPool>(new RendererPool(std::move(renderers)));
+  return pool;
 }
 
-RendererPool::RendererPool(std::vector<std::unique_ptr<Renderer>> renderers) : renderers_(std::move(renderers)) {
-  for (auto& r : renderers_) idle_.push_back(r.get());
-}
-
-Renderer* RendererPool::Acquire() {
-  std::unique_lock lock(mutex_);
-  idle_changed_.wait(lock, [&] { return !idle_.empty(); });
-  Renderer* r = idle_.back();
-  idle_.pop_back();
-  return r;
-}
-
-void RendererPool::Release(Renderer* renderer) {
+RendererPool::~RendererPool() {
   {
     std::lock_guard lock(mutex_);
-    idle_.push_back(renderer);
+    stopping_ = true;
   }
-  idle_changed_.notify_one();
+  work_changed_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+void RendererPool::Serve(int nice, std::function<void(Status)> made) {
+  // Linux schedules threads individually: this lowers this thread only, and llvmpipe's threads,
+  // which the context creates from here, inherit it.
+  if (nice > 0) setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice);
+  Result<std::unique_ptr<Renderer>> renderer = Renderer::Create();
+  const bool ok = renderer.ok();
+  made(ok ? Status::Ok() : Status(renderer.error()));
+  if (!ok) return;
+  while (true) {
+    std::function<void(Renderer&)> draw;
+    {
+      std::unique_lock lock(mutex_);
+      work_changed_.wait(lock, [&] { return stopping_ || !work_.empty(); });
+      if (work_.empty()) return;  // stopping, and nothing left to draw; the context goes here
+      draw = std::move(work_.front());
+      work_.pop_front();
+    }
+    draw(*renderer.value());
+  }
 }
 
 Result<RenderedPng> RendererPool::RenderOne(const Scene& scene, const RenderOptions& options) {
-  Renderer* renderer = Acquire();
-  Result<Frame> frame = renderer->Render(scene, options);
-  Release(renderer);
+  auto drawn = std::make_shared<std::promise<Result<Frame>>>();
+  std::future<Result<Frame>> result = drawn->get_future();
+  {
+    std::lock_guard lock(mutex_);
+    // `scene` and `options` are used only before set_value, while this thread still waits.
+    work_.push_back([&scene, &options, drawn](Renderer& r) { drawn->set_value(r.Render(scene, options)); });
+  }
+  work_changed_.notify_one();
+  Result<Frame> frame = result.get();
   if (!frame.ok()) return frame.error();
   RULELAB_ASSIGN_OR_RETURN(std::string png, EncodePng(frame->image));
   return RenderedPng{std::move(png), frame->image.width, frame->image.height, std::move(frame->anchors)};

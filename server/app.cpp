@@ -170,6 +170,9 @@ struct App::Experiment {
   WorldFactory world;
   double created = 0;
   ExperimentProgress progress;
+  // Set when the server stops under a running experiment: it is then left "running" in the
+  // store, and the next start runs it again from its request (the results are the same).
+  std::atomic<bool> interrupted{false};
   std::mutex mu;  // guards the fields below
   std::string status = "running";
   Json summary;      // when done
@@ -204,8 +207,9 @@ Result<std::unique_ptr<App>> App::Create(const ServerOptions& options) {
   if (auto text = prada::ReadFile(options.openapi_path); text.ok()) app->openapi_ = std::move(text).value();
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
   // Learning runs below the HTTP threads' priority: reads stay fast while sessions step.
-  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, WorkerPool::kIdle);
-  app->experiments_pool_ = std::make_unique<WorkerPool>(1, WorkerPool::kIdle);
+  const int learn_nice = options.learn_priority == "normal" ? 0 : options.learn_priority == "low" ? 19 : WorkerPool::kIdle;
+  app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, learn_nice);
+  app->experiments_pool_ = std::make_unique<WorkerPool>(1, learn_nice);
   RULELAB_RETURN_IF_ERROR(app->RestoreAll());
   app->http_ = std::make_unique<httplib::Server>();
   app->RegisterRoutes();
@@ -237,22 +241,36 @@ Status App::RestoreAll() {
     sessions_[ss.id] = std::move(session).value();
   }
   RULELAB_ASSIGN_OR_RETURN(auto experiments, store_->Experiments());
+  std::vector<std::shared_ptr<Experiment>> to_resume;
   for (const StoredExperiment& se : experiments) {
     const uint64_t n = std::strtoull(se.id.c_str() + 1, nullptr, 10);
     next_experiment_ = std::max(next_experiment_, n + 1);
     auto e = std::make_shared<Experiment>();
-    e->id = se.id;
     e->request = Json::parse(se.spec, nullptr, false);
+    if (!e->request.is_object()) e->request = Json::object();
+    if (se.status == "running") {
+      // The server stopped (or was killed) while it ran: run it again from its request. Its
+      // runs are seeded from the request alone, so the results are those it would have had.
+      auto resumed = ExperimentFromRequest(e->request);
+      if (resumed.ok()) {
+        e = std::move(resumed).value();
+        to_resume.push_back(e);
+      } else {
+        e->status = "failed";
+        e->error = "cannot be resumed after a restart: " + resumed.error().message();
+      }
+    }
+    e->id = se.id;
     e->created = se.created;
-    // An experiment that was running when the server stopped did not finish.
-    e->status = se.status == "running" ? "cancelled" : se.status;
+    if (se.status != "running") e->status = se.status;
     e->summary = se.summary.empty() ? Json() : Json::parse(se.summary, nullptr, false);
     e->csv = se.csv;
-    e->error = se.error;
-    e->spec.runs = e->request.value("runs", 0);
+    if (!se.error.empty()) e->error = se.error;
+    if (se.status != "running") e->spec.runs = e->request.value("runs", 0);
     if (!e->summary.is_null()) e->progress.runs_done = e->summary.value("runs", 0);
     experiments_[se.id] = e;
   }
+  for (const auto& e : to_resume) experiments_pool_->Submit([this, e] { RunExperiment(e); });
   return Status::Ok();
 }
 
@@ -428,7 +446,9 @@ void App::Stop() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     for (auto& [id, j] : jobs_) j->cancel = true;
-    for (auto& [id, e] : experiments_) e->progress.cancel = true;
+    for (auto& [id, e] : experiments_) {
+      if (!e->progress.cancel.exchange(true)) e->interrupted = true;  // not cancelled by a client
+    }
   }
   if (http_) http_->stop();
 }
@@ -742,18 +762,11 @@ Json LabelsJson(const std::vector<render::LabelAnchor>& anchors) {
 Result<render::RendererPool*> App::Renderers() {
   std::lock_guard<std::mutex> lock(render_mu_);
   if (!renderers_) {
-    // Rendering is work, below the HTTP threads' priority. The contexts are made on a worker
-    // so that llvmpipe's own threads, which inherit their creator's priority, run below too.
-    const size_t threads = static_cast<size_t>(render::RendererPool::DefaultSize());
-    render_pool_ = std::make_unique<WorkerPool>(threads, 5);
-    std::promise<Result<std::unique_ptr<render::RendererPool>>> made;
-    auto future = made.get_future();
-    render_pool_->Submit([&made, threads] { made.set_value(render::RendererPool::Create(static_cast<int>(threads))); });
-    auto pool = future.get();
-    if (!pool.ok()) {
-      render_pool_.reset();
-      return Error::Internal("the renderer could not start: " + pool.error().message());
-    }
+    // One renderer: on 2 cores two are no faster in all, and with two drawing at once llvmpipe
+    // (Mesa 22.3.6) crashed under the load benchmark (docs/renderer.md). Rendering is work,
+    // below the HTTP threads' priority: nice 5, which llvmpipe's own threads inherit.
+    auto pool = render::RendererPool::Create(1, 5);
+    if (!pool.ok()) return Error::Internal("the renderer could not start: " + pool.error().message());
     renderers_ = std::move(pool).value();
   }
   return renderers_.get();
@@ -797,10 +810,7 @@ void App::GetSnapshot(const httplib::Request& req, httplib::Response& res) {
   }
   auto pool = Renderers();
   if (!pool.ok()) return SendError(res, pool.error());
-  auto done = std::make_shared<std::promise<Result<render::RenderedPng>>>();
-  auto future = done->get_future();
-  render_pool_->Submit([&, done] { done->set_value(pool.value()->RenderPng(*scene, options.value())); });
-  auto png = future.get();
+  auto png = pool.value()->RenderPng(*scene, options.value());
   if (!png.ok()) return SendError(res, png.error());
   const std::string labels = LabelsJson(png.value().anchors).dump();
   {
@@ -824,10 +834,7 @@ void App::GetReplay(const httplib::Request& req, httplib::Response& res) {
   if (!frames.empty()) {
     auto pool = Renderers();
     if (!pool.ok()) return SendError(res, pool.error());
-    auto done = std::make_shared<std::promise<Result<std::vector<render::RenderedPng>>>>();
-    auto future = done->get_future();
-    render_pool_->Submit([&, done] { done->set_value(pool.value()->RenderFrames(frames, options.value())); });
-    auto pngs = future.get();
+    auto pngs = pool.value()->RenderFrames(frames, options.value());
     if (!pngs.ok()) return SendError(res, pngs.error());
     for (const auto& p : pngs.value()) list.push_back({{"png", Base64(p.png)}, {"labels", LabelsJson(p.anchors)}});
   }
@@ -882,11 +889,8 @@ void App::DeleteJob(const httplib::Request& req, httplib::Response& res) {
 
 // ---- experiments ----------------------------------------------------------------------------
 
-void App::CreateExperiment(const httplib::Request& req, httplib::Response& res) {
-  auto body = Body(req);
-  if (!body.ok()) return SendError(res, body.error());
-  const Json& b = body.value();
-  if (!b.is_object()) return SendError(res, 400, "invalid_argument", "body: expected an object");
+Result<std::shared_ptr<App::Experiment>> App::ExperimentFromRequest(const Json& b) const {
+  if (!b.is_object()) return Error::InvalidArgument("body: expected an object");
   auto e = std::make_shared<Experiment>();
   e->spec.learner = learn::LearnerParameters();
   api::WorldRequest world;
@@ -894,53 +898,62 @@ void App::CreateExperiment(const httplib::Request& req, httplib::Response& res) 
     const std::string& k = it.key();
     const Json& v = it.value();
     if (k == "world") {
-      auto r = api::SessionRequestFromJson(Json{{"world", v}});
-      if (!r.ok()) return SendError(res, r.error());
-      world = r.value().world;
+      RULELAB_ASSIGN_OR_RETURN(api::SessionRequest r, api::SessionRequestFromJson(Json{{"world", v}}));
+      world = r.world;
     } else if (k == "settings") {
       e->spec.settings.clear();
       if (v.is_string() && v == "all") {
         e->spec.settings = learn::AllSettingNames();
       } else if (v.is_array()) {
         for (const auto& x : v) {
-          if (!x.is_string()) return SendError(res, 400, "invalid_argument", "settings: expected strings", "settings");
+          if (!x.is_string()) return Error::InvalidArgument("settings: expected strings", "settings");
           e->spec.settings.push_back(x.get<std::string>());
         }
       } else {
-        return SendError(res, 400, "invalid_argument", "settings: \"all\" or a list of setting names", "settings");
+        return Error::InvalidArgument("settings: \"all\" or a list of setting names", "settings");
       }
     } else if (k == "runs" || k == "steps") {
       const long long hi = k == "runs" ? 200 : 1000;
       if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > hi) {
-        return SendError(res, 400, "invalid_argument", k + ": an integer in [1, " + std::to_string(hi) + "]", k);
+        return Error::InvalidArgument(k + ": an integer in [1, " + std::to_string(hi) + "]", k);
       }
       (k == "runs" ? e->spec.runs : e->spec.steps) = v.get<int>();
     } else if (k == "seed") {
-      if (!v.is_number_unsigned()) return SendError(res, 400, "invalid_argument", "seed: a non-negative integer", "seed");
+      if (!v.is_number_unsigned()) return Error::InvalidArgument("seed: a non-negative integer", "seed");
       e->spec.seed = v.get<uint64_t>();
     } else if (k == "learner") {
       if (v.is_object() && v.contains("seed")) {
-        return SendError(res, 400, "invalid_argument", "learner.seed: each run's learners are seeded from the experiment's seed",
-                         "learner.seed");
+        return Error::InvalidArgument("learner.seed: each run's learners are seeded from the experiment's seed",
+                                      "learner.seed");
       }
-      auto p = api::LearnerParametersFromJson(v, "learner", e->spec.learner);
-      if (!p.ok()) return SendError(res, p.error());
-      e->spec.learner = p.value();
+      RULELAB_ASSIGN_OR_RETURN(e->spec.learner, api::LearnerParametersFromJson(v, "learner", e->spec.learner));
     } else {
-      return SendError(res, 400, "invalid_argument", k + ": unknown member '" + k + "'", k);
+      return Error::InvalidArgument(k + ": unknown member '" + k + "'", k);
     }
   }
-  if (Status st = ValidateSpec(e->spec); !st.ok()) return SendError(res, st.error());
-  auto factory = ExperimentWorld(world, options_.data_dir);
-  if (!factory.ok()) return SendError(res, factory.error());
-  e->world = std::move(factory).value();
+  RULELAB_RETURN_IF_ERROR(ValidateSpec(e->spec));
+  RULELAB_ASSIGN_OR_RETURN(e->world, ExperimentWorld(world, options_.data_dir));
   e->spec.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  e->created = Now();
+  // Normalised: everything the runs depend on, so that the stored request alone can run the
+  // experiment again (after a restart) and give the same results.
+  Json learner = api::ToJson(e->spec.learner);
+  for (const char* set_per_run : {"seed", "mode", "reduction"}) learner.erase(set_per_run);
   e->request = {{"world", api::ToJson(world)},
                 {"settings", e->spec.settings},
                 {"runs", e->spec.runs},
                 {"steps", e->spec.steps},
-                {"seed", e->spec.seed}};
+                {"seed", e->spec.seed},
+                {"learner", learner}};
+  return e;
+}
+
+void App::CreateExperiment(const httplib::Request& req, httplib::Response& res) {
+  auto body = Body(req);
+  if (!body.ok()) return SendError(res, body.error());
+  auto parsed = ExperimentFromRequest(body.value());
+  if (!parsed.ok()) return SendError(res, parsed.error());
+  std::shared_ptr<Experiment> e = std::move(parsed).value();
+  e->created = Now();
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (experiments_.size() >= options_.limits.max_experiments) {
@@ -961,6 +974,7 @@ void App::RunExperiment(const std::shared_ptr<Experiment>& e) {
     events_.Publish(topic, "progress", Json({{"runs_done", done}, {"runs", e->spec.runs}}).dump());
   };
   auto result = rulelab::RunExperiment(e->spec, e->world, &e->progress);
+  if (result.ok() && result.value().cancelled && e->interrupted) return;  // resumed at the next start
   {
     std::lock_guard<std::mutex> lock(e->mu);
     if (!result.ok()) {

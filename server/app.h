@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "engine/experiment/experiment.h"
 #include "server/events.h"
 #include "server/metrics.h"
@@ -44,6 +46,10 @@ struct ServerOptions {
   std::string token;               // when set, mutating requests need "Authorization: Bearer <token>"
   size_t http_threads = 64;        // each open event stream holds one
   size_t step_threads = 0;         // 0: one per core
+  // The scheduling class of the threads that step, learn and run experiments: "idle"
+  // (SCHED_IDLE: only cores nothing else in the process's autogroup wants; requests preempt
+  // them at once), "low" (nice 19) or "normal" (the HTTP threads' own priority).
+  std::string learn_priority = "idle";
   ServerLimits limits;
 };
 
@@ -86,6 +92,8 @@ class App {
   std::shared_ptr<Session> SessionOr404(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> FindJob(const std::string& id) const;
   std::shared_ptr<Experiment> FindExperiment(const std::string& id) const;
+  // An experiment (not yet numbered or started) from a creation request, or what is wrong with it.
+  Result<std::shared_ptr<Experiment>> ExperimentFromRequest(const nlohmann::json& body) const;
 
   // Handlers; each fills the response (JSON or an error).
   void CreateSession(const httplib::Request& req, httplib::Response& res);
@@ -121,11 +129,10 @@ class App {
   int listen_socket_ = -1;  // the bound socket, kept to widen its backlog
   std::unique_ptr<WorkerPool> steps_pool_;
   std::unique_ptr<WorkerPool> experiments_pool_;
-  // Pictures: OSMesa renderers, made on the first request for one, and the threads that use them.
+  // Pictures: OSMesa renderers, each on a thread of its own, made on the first request for one.
   Result<render::RendererPool*> Renderers();
   std::mutex render_mu_;
   std::unique_ptr<render::RendererPool> renderers_;
-  std::unique_ptr<WorkerPool> render_pool_;
   // The last picture of each session: the same step, size and camera give the same bytes
   // (rendering is deterministic), so readers polling a session share one render per step.
   struct CachedPicture {

@@ -363,6 +363,51 @@ class PersistenceTest(unittest.TestCase):
             server.stop()
 
 
+    def wait_experiment(self, server, eid, timeout=240):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            _, e = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+            if e["experiment"]["status"] != "running":
+                return e["experiment"]
+            time.sleep(0.1)
+        self.fail(f"experiment {eid} still running after {timeout} s")
+
+    def results_without_times(self, server, eid):
+        """The experiment's CSV without its `seconds` column, the one thing a rerun may change."""
+        csv = server.request("GET", f"/api/v1/experiments/{eid}?format=csv")[2].decode().strip().splitlines()
+        column = csv[0].split(",").index("seconds")
+        return [",".join(v for i, v in enumerate(line.split(",")) if i != column) for line in csv]
+
+    def test_an_interrupted_experiment_runs_again_after_a_restart(self):
+        body = {"world": {"kind": "rules", "name": "slippery"}, "settings": ["batch", "incremental+exact"],
+                "runs": 16, "steps": 100, "seed": 5, "learner": {"alpha": 0.7}}
+        straight = Server()
+        try:
+            eid = straight.json("POST", "/api/v1/experiments", body, expect=202)[1]["experiment"]["id"]
+            self.assertEqual(self.wait_experiment(straight, eid)["status"], "done")
+            expected = self.results_without_times(straight, eid)
+        finally:
+            straight.stop()
+        for interrupt in ("kill", "stop"):
+            with self.subTest(interrupt=interrupt):
+                server = Server()
+                try:
+                    _, started = server.json("POST", "/api/v1/experiments", body, expect=202)
+                    eid = started["experiment"]["id"]
+                    self.assertEqual(started["experiment"]["request"]["learner"]["alpha"], 0.7)
+                    time.sleep(0.2)
+                    _, before = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+                    self.assertEqual(before["experiment"]["status"], "running")  # else this tests nothing
+                    getattr(server, interrupt)()  # kill -9, or SIGTERM: either way mid-run
+                    server.restart()
+                    _, listed = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+                    self.assertIn(listed["experiment"]["status"], ("running", "done"))
+                    self.assertEqual(self.wait_experiment(server, eid)["status"], "done")
+                    self.assertEqual(self.results_without_times(server, eid), expected)
+                finally:
+                    server.stop()
+
+
 class EventTest(ServerTest):
     def test_session_events_stream_steps(self):
         sid = self.create()

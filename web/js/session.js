@@ -166,6 +166,18 @@ export function renderSession(view, id) {
     drawCharts();
   }
 
+  // After a job: only the steps after the last one the charts have (a long history is large).
+  async function loadNewHistory() {
+    const last = history.length ? history[history.length - 1].step : 0;
+    const news = (await api.get(`/api/v1/sessions/${id}/history?since=${last}`)).history;
+    if (!news.length) return;
+    // Step events may have arrived meanwhile: merge by step number.
+    const byStep = new Map(history.map((r) => [r.step, r]));
+    for (const r of news) byStep.set(r.step, r);
+    history = [...byStep.values()].sort((a, b) => a.step - b.step);
+    drawCharts();
+  }
+
   async function reloadAll() {
     try {
       await loadSession();
@@ -260,7 +272,7 @@ export function renderSession(view, id) {
   // Every (re)connection reloads everything: the server may have restarted in between.
   const unsubscribe = subscribe(`/api/v1/sessions/${id}/events`, {
     step: onStep,
-    job: () => loadHistory().catch(setMessage),
+    job: () => loadNewHistory().catch(setMessage),
     deleted: () => { location.hash = '#/'; },
   }, reloadAll);
   return () => {
