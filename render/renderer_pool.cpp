@@ -1,13 +1,11 @@
 #include "render/renderer_pool.h"
 
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <future>
 #include <thread>
 #include <utility>
+
+#include "engine/core/thread_priority.h"
 
 namespace rulelab::render {
 
@@ -45,9 +43,7 @@ RendererPool::~RendererPool() {
 }
 
 void RendererPool::Serve(int nice, std::function<void(Status)> made) {
-  // Linux schedules threads individually: this lowers this thread only, and llvmpipe's threads,
-  // which the context creates from here, inherit it.
-  if (nice > 0) setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice);
+  LowerThisThreadsPriority(nice);  // before the context exists, so llvmpipe's threads inherit it
   Result<std::unique_ptr<Renderer>> renderer = Renderer::Create();
   const bool ok = renderer.ok();
   made(ok ? Status::Ok() : Status(renderer.error()));

@@ -42,7 +42,7 @@ class RendererPool {
   // The number of cores (std::thread::hardware_concurrency), in [1, 8], so that as many
   // requests as there are cores are drawn at once instead of queueing. That buys concurrency,
   // not throughput: llvmpipe already spreads each frame over every core, and on 2 cores two
-  // frames drawn at once took 27 % longer in all than one after the other (docs/renderer.md).
+  // frames drawn at once took about as long in all as one after the other (docs/renderer.md).
   // Past 8 each context would only add memory (its render targets and compiled shaders).
   static int DefaultSize();
 
@@ -63,7 +63,8 @@ class RendererPool {
   Result<RenderedPng> RenderPng(const Scene& scene, const RenderOptions& options);
 
   // Renders and encodes `scenes` one after the other, e.g. the frames of an action's replay,
-  // handing over one frame at a time so that other callers wait at most one frame. (Spreading the frames over several renderers was slower: see DefaultSize.)
+  // handing over one frame at a time so that other callers wait at most one frame. (Spreading
+  // the frames over several renderers would not be faster: see DefaultSize.)
   // The result has one entry per scene, identical to what RenderPng gives for it. Fails with
   // InvalidArgument (field "frames") for more than kMaxReplayFrames scenes; otherwise with
   // the error of the first frame that fails, prefixed by "frame <index>", at once.

@@ -207,7 +207,7 @@ Result<std::unique_ptr<App>> App::Create(const ServerOptions& options) {
   if (auto text = prada::ReadFile(options.openapi_path); text.ok()) app->openapi_ = std::move(text).value();
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
   // Learning runs below the HTTP threads' priority: reads stay fast while sessions step.
-  const int learn_nice = options.learn_priority == "normal" ? 0 : options.learn_priority == "low" ? 19 : WorkerPool::kIdle;
+  const int learn_nice = options.learn_priority == "normal" ? 0 : options.learn_priority == "low" ? 19 : kIdlePriority;
   app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, learn_nice);
   app->experiments_pool_ = std::make_unique<WorkerPool>(1, learn_nice);
   RULELAB_RETURN_IF_ERROR(app->RestoreAll());
@@ -245,29 +245,34 @@ Status App::RestoreAll() {
   for (const StoredExperiment& se : experiments) {
     const uint64_t n = std::strtoull(se.id.c_str() + 1, nullptr, 10);
     next_experiment_ = std::max(next_experiment_, n + 1);
-    auto e = std::make_shared<Experiment>();
-    e->request = Json::parse(se.spec, nullptr, false);
-    if (!e->request.is_object()) e->request = Json::object();
+    Json request = Json::parse(se.spec, nullptr, false);
+    if (!request.is_object()) request = Json::object();
+    std::shared_ptr<Experiment> e;
     if (se.status == "running") {
       // The server stopped (or was killed) while it ran: run it again from its request. Its
       // runs are seeded from the request alone, so the results are those it would have had.
-      auto resumed = ExperimentFromRequest(e->request);
+      auto resumed = ExperimentFromRequest(request);
       if (resumed.ok()) {
         e = std::move(resumed).value();
         to_resume.push_back(e);
       } else {
+        e = std::make_shared<Experiment>();
+        e->request = std::move(request);
         e->status = "failed";
         e->error = "cannot be resumed after a restart: " + resumed.error().message();
       }
+    } else {
+      e = std::make_shared<Experiment>();
+      e->request = std::move(request);
+      e->spec.runs = e->request.value("runs", 0);
+      e->status = se.status;
+      e->summary = se.summary.empty() ? Json() : Json::parse(se.summary, nullptr, false);
+      e->csv = se.csv;
+      e->error = se.error;
+      if (!e->summary.is_null()) e->progress.runs_done = e->summary.value("runs", 0);
     }
     e->id = se.id;
     e->created = se.created;
-    if (se.status != "running") e->status = se.status;
-    e->summary = se.summary.empty() ? Json() : Json::parse(se.summary, nullptr, false);
-    e->csv = se.csv;
-    if (!se.error.empty()) e->error = se.error;
-    if (se.status != "running") e->spec.runs = e->request.value("runs", 0);
-    if (!e->summary.is_null()) e->progress.runs_done = e->summary.value("runs", 0);
     experiments_[se.id] = e;
   }
   for (const auto& e : to_resume) experiments_pool_->Submit([this, e] { RunExperiment(e); });

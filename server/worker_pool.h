@@ -1,15 +1,8 @@
 // A fixed pool of worker threads running queued tasks in order of submission. Sessions' steps
 // and experiments run here, never on the HTTP threads. Workers may run at a lower scheduling
-// priority so that requests stay quick while learning keeps every core busy: a positive nice
-// value, or kIdle (Linux's SCHED_IDLE: the thread runs only on a core that nothing else wants,
-// and any waking request thread preempts it at once).
+// priority so that requests stay quick while learning keeps every core busy: a nice value, or
+// kIdlePriority (engine/core/thread_priority.h).
 #pragma once
-
-#include <pthread.h>
-#include <sched.h>
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 #include <condition_variable>
 #include <deque>
@@ -18,23 +11,16 @@
 #include <thread>
 #include <vector>
 
+#include "engine/core/thread_priority.h"
+
 namespace rulelab::server {
 
 class WorkerPool {
  public:
-  static constexpr int kIdle = 20;  // one past the lowest nice value
-
   explicit WorkerPool(size_t threads, int nice = 0) {
     for (size_t i = 0; i < std::max<size_t>(1, threads); ++i) {
       threads_.emplace_back([this, nice] {
-        // Linux schedules threads individually: this lowers the priority of this thread only.
-        // Threads this one creates (llvmpipe's, for a renderer made here) inherit it.
-        if (nice == kIdle) {
-          sched_param param{};
-          pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);
-        } else if (nice > 0) {
-          setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice);
-        }
+        LowerThisThreadsPriority(nice);
         Run();
       });
     }
