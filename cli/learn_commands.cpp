@@ -62,23 +62,23 @@ void AddLearnCommand(CLI::App& app) {
     const Vocabulary v = LoadSymbols(opt->symbols);
     const prada::ExperienceFile data = LoadExperiences(v, opt->data);
     learn::Learner learner(v, opt->params);
-    OrExit(learner.Fit(data.experiences));
-    const RuleSet rules = learner.rules();
+    const learn::LearnReport learned = OrExit(learner.Fit(data.experiences));
+    const RuleSet& rules = learned.rules;
     if (!opt->out.empty()) WriteTextFile(opt->out, prada::WriteRules(v, rules));
-    const double seconds = learner.statistics().seconds;
+    const double seconds = learned.statistics.seconds;
     if (opt->json) {
-      api::Json out = {{"score", api::Number(learner.score())},
+      api::Json out = {{"score", api::Number(learned.score)},
                        {"seconds", seconds},
                        {"experiences", data.experiences.size()},
                        {"rules", api::ToJson(v, rules)},
-                       {"statistics", StatisticsJson(learner.statistics())}};
+                       {"statistics", StatisticsJson(learned.statistics)}};
       std::printf("%s\n", out.dump().c_str());
       return;
     }
     std::printf("%s\n", FormatRuleSet(v, rules).c_str());
     std::printf("score %s  (%zu rules + default, %zu experiences, %.3f ms, %d search steps)\n",
-                FormatNumber(learner.score()).c_str(), rules.rules.size(), data.experiences.size(), seconds * 1e3,
-                learner.statistics().search.steps);
+                FormatNumber(learned.score).c_str(), rules.rules.size(), data.experiences.size(), seconds * 1e3,
+                learned.statistics.search.steps);
   });
 }
 

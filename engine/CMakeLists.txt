@@ -23,6 +23,8 @@ add_library(rulelab_engine
   learn/search.cpp
   learn/learner.cpp
   learn/reduction.cpp
+  learn/parameters.cpp
+  learn/experience_store.cpp
   world/rules_world.cpp
   experiment/experiment.cpp
 )

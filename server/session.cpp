@@ -33,17 +33,6 @@ Result<Rng::State> RngFromJson(const api::Json& j) {
   return s;
 }
 
-// Whether rule `r` is structurally in `old` (same action, context and outcome changes).
-bool StructurallyIn(const Rule& r, const RuleSet& old) {
-  for (const Rule& o : old.rules) {
-    if (o.action != r.action || o.context != r.context || o.outcomes.size() != r.outcomes.size()) continue;
-    bool same = true;
-    for (size_t k = 0; k < o.outcomes.size() && same; ++k) same = o.outcomes[k].changes == r.outcomes[k].changes;
-    if (same) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 api::Json ToJson(const HistoryRecord& r) {
@@ -162,22 +151,21 @@ std::optional<size_t> Session::StepsLeft() const {
 }
 
 HistoryRecord Session::Learn(const Experience& e, const std::string& action_text, double world_seconds) {
-  const RuleSet before = learner_->rules();
-  const Status st = learner_->Update(e);
-  (void)st;  // the experience came from the world or was validated on upload
+  Result<learn::LearnReport> updated = learner_->Update(e);
+  // The experience came from the world or was validated on upload, so the update does not
+  // fail; were it to, the learner is as it was and the step changed no rule.
+  learn::LearnReport report = updated.ok() ? std::move(updated).value() : learner_->report();
+  if (!updated.ok()) report.changed_rules.clear();
   HistoryRecord r;
-  r.step = static_cast<int64_t>(learner_->experiences_seen());
+  r.step = static_cast<int64_t>(report.experiences_seen);
   r.action = action_text;
-  r.learn_seconds = learner_->statistics().seconds;
+  r.learn_seconds = report.statistics.seconds;
   r.step_seconds = world_seconds + r.learn_seconds;
-  r.score = learner_->score();
-  r.experiences_seen = learner_->experiences_seen();
-  r.experiences_stored = learner_->experiences_stored();
-  const RuleSet after = learner_->rules();
-  r.rules = after.rules.size();
-  for (size_t i = 0; i < after.rules.size(); ++i) {
-    if (!StructurallyIn(after.rules[i], before)) r.changed_rules.push_back(static_cast<int>(i));
-  }
+  r.score = report.score;
+  r.experiences_seen = report.experiences_seen;
+  r.experiences_stored = report.experiences_stored;
+  r.rules = report.rules.rules.size();
+  r.changed_rules = std::move(report.changed_rules);
   r.state_changed = e.changed();
   return r;
 }

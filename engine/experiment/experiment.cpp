@@ -56,19 +56,18 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
     learn::Learner learner(world->vocabulary(), p);
     for (int t = 0; t < spec.steps; ++t) {
       if (cancel && cancel->load()) return records;
-      if (Status st = learner.Update(trajectory[static_cast<size_t>(t)]); !st.ok()) {
-        return st.error().WithContext("run " + std::to_string(run) + ", step " + std::to_string(t + 1));
+      auto report = learner.Update(trajectory[static_cast<size_t>(t)]);
+      if (!report.ok()) {
+        return report.error().WithContext("run " + std::to_string(run) + ", step " + std::to_string(t + 1));
       }
-      StepRecord r;
-      r.setting = static_cast<int>(s);
-      r.run = run;
-      r.step = t + 1;
-      r.seconds = learner.statistics().seconds;
-      r.score = learner.score();
-      r.experiences_seen = learner.experiences_seen();
-      r.experiences_stored = learner.experiences_stored();
-      r.rules = learner.rules().rules.size();
-      records.push_back(r);
+      records.push_back({.setting = static_cast<int>(s),
+                         .run = run,
+                         .step = t + 1,
+                         .seconds = report->statistics.seconds,
+                         .score = report->score,
+                         .experiences_seen = report->experiences_seen,
+                         .experiences_stored = report->experiences_stored,
+                         .rules = report->rules.rules.size()});
     }
   }
   return records;

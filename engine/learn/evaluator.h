@@ -14,19 +14,9 @@
 #include "engine/core/bitset.h"
 #include "engine/learn/dataset.h"
 #include "engine/learn/outcomes.h"
+#include "engine/learn/statistics.h"
 
 namespace rulelab::learn {
-
-// Where the learner's time goes, like a physics engine's step profile.
-struct PhaseProfile {
-  double coverage_seconds = 0;          // matching contexts against experiences
-  double outcome_seconds = 0;           // LearnOutcomes, fitting included
-  double fitting_seconds = 0;           // of which: probability fitting
-  double scoring_seconds = 0;           // scoring candidate rule sets
-  long long rules_evaluated = 0;        // evaluations computed
-  long long cache_hits = 0;             // evaluations reused
-  long long coverage_tests = 0;         // (rule, experience) matches tried
-};
 
 struct RuleEvaluation {
   Rule rule;                                 // action, context, learned outcomes and noise

@@ -2,6 +2,11 @@
 
 #include <cmath>
 
+#include "engine/learn/evaluator.h"
+#include "engine/learn/experience_store.h"
+#include "engine/learn/hypothesis.h"
+#include "engine/learn/search.h"
+
 namespace rulelab::learn {
 
 namespace {
@@ -15,111 +20,87 @@ OutcomeParameters OutcomeParametersOf(const LearnerParameters& p) {
   return op;
 }
 
+// Whether rule `r` is structurally in `old`: same action, context and outcome changes.
+bool StructurallyIn(const Rule& r, const RuleSet& old) {
+  for (const Rule& o : old.rules) {
+    if (o.action != r.action || o.context != r.context || o.outcomes.size() != r.outcomes.size()) continue;
+    bool same = true;
+    for (size_t k = 0; k < o.outcomes.size() && same; ++k) same = o.outcomes[k].changes == r.outcomes[k].changes;
+    if (same) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-std::string SettingName(LearningMode mode, Reduction reduction) {
-  std::string s = mode == LearningMode::kBatch ? "batch" : "incremental";
-  if (reduction != Reduction::kNone) s += std::string("+") + ReductionName(reduction);
-  return s;
-}
-
-std::optional<std::pair<LearningMode, Reduction>> ParseSetting(const std::string& name) {
-  for (LearningMode m : {LearningMode::kBatch, LearningMode::kIncremental}) {
-    for (Reduction r : {Reduction::kNone, Reduction::kExact, Reduction::kAbstract}) {
-      if (SettingName(m, r) == name) return std::pair{m, r};
-    }
+struct Learner::Impl {
+  Impl(const Vocabulary& v, LearnerParameters p)
+      : vocabulary(&v),
+        parameters(std::move(p)),
+        rng(parameters.seed),
+        store(v, parameters.reduction),
+        evaluator(std::make_unique<RuleEvaluator>(store.data(), OutcomeParametersOf(parameters), &profile)) {
+    Report();
   }
-  return std::nullopt;
+
+  void BeginStatistics();
+  void EndStatistics(Clock::time_point t0);
+  Hypothesis SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus);
+  bool ExplainedByOutcome(size_t index) const;
+  void Relearn(const ExperienceStore::Placement& placed);
+  // Brings `report` up to date with the hypothesis, the store and the call's statistics;
+  // the rules that were not in the report's previous rules are the changed ones.
+  void Report();
+
+  const Vocabulary* vocabulary;
+  LearnerParameters parameters;
+  Rng rng;
+  ExperienceStore store;
+  PhaseProfile profile;  // the evaluator adds to it
+  std::unique_ptr<RuleEvaluator> evaluator;
+  RuleSearch search;
+  Hypothesis hypothesis;
+  LearnStatistics statistics;
+  LearnReport report;
+  uint64_t seen = 0;  // experiences, before reduction
+  uint64_t updates = 0;
+  uint64_t searches = 0;
+  size_t last_restart_size = 0;
+};
+
+void Learner::Impl::BeginStatistics() {
+  profile = PhaseProfile();
+  statistics = LearnStatistics();
+  statistics.search = search.MakeStatistics();
 }
 
-std::vector<std::string> AllSettingNames() {
-  return {"batch", "incremental", "batch+exact", "batch+abstract", "incremental+exact", "incremental+abstract"};
+void Learner::Impl::EndStatistics(Clock::time_point t0) {
+  statistics.phases = profile;
+  statistics.seconds = SecondsSince(t0);
 }
 
-Learner::Learner(const Vocabulary& vocabulary, LearnerParameters parameters)
-    : vocabulary_(&vocabulary),
-      parameters_(std::move(parameters)),
-      rng_(parameters_.seed),
-      data_(std::make_unique<Dataset>(vocabulary)),
-      evaluator_(std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_)),
-      index_(parameters_.reduction) {}
-
-Learner::~Learner() = default;
-
-void Learner::BeginStatistics() {
-  profile_ = PhaseProfile();
-  statistics_ = LearnStatistics();
-  statistics_.search = search_.MakeStatistics();
-}
-
-void Learner::EndStatistics(Clock::time_point t0) {
-  statistics_.phases = profile_;
-  statistics_.seconds = SecondsSince(t0);
-}
-
-Hypothesis Learner::SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus) {
-  SearchContext ctx{*data_, *evaluator_, parameters_.score, parameters_.operators, focus};
-  return search_.Run(ctx, std::move(start), parameters_.search, rng_, &statistics_.search);
-}
-
-Status Learner::Fit(const std::vector<Experience>& experiences) {
-  const auto t0 = Clock::now();
-  // Build the new store aside, so that a bad experience leaves the learner as it was.
-  auto data = std::make_unique<Dataset>(*vocabulary_);
-  ExperienceIndex index(parameters_.reduction);
-  std::vector<Experience> stored;
-  for (size_t i = 0; i < experiences.size(); ++i) {
-    Experience e = experiences[i];
-    e.UnifyObjects();
-    if (auto found = index.Find(*vocabulary_, e)) {
-      if (parameters_.weighted) {
-        data->AddWeight(*found, e.weight);
-        stored[*found].weight += e.weight;
-      }
-      continue;
-    }
-    if (Status s = data->Add(e); !s.ok()) return s.error().WithContext("experience " + std::to_string(i));
-    index.InsertLastFound(data->size() - 1);
-    stored.push_back(std::move(e));
+void Learner::Impl::Report() {
+  RuleSet rules = hypothesis.ToRuleSet(store.data());
+  report.changed_rules.clear();
+  for (size_t i = 0; i < rules.rules.size(); ++i) {
+    if (!StructurallyIn(rules.rules[i], report.rules)) report.changed_rules.push_back(static_cast<int>(i));
   }
-  hypothesis_ = Hypothesis();
-  evaluator_.reset();
-  data_ = std::move(data);
-  index_ = std::move(index);
-  stored_ = std::move(stored);
-  seen_ = experiences.size();
-  updates_ = 0;
-  searches_ = 0;
-  last_restart_size_ = data_->size();
-  evaluator_ = std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_);
-  BeginStatistics();
-  rng_.Seed(parameters_.seed);
-  hypothesis_ = SearchFrom(Hypothesis(), nullptr);
-  statistics_.searched_from_scratch = true;
-  evaluator_->Trim(parameters_.max_cached_rules);
-  EndStatistics(t0);
-  return Status::Ok();
+  report.rules = std::move(rules);
+  report.score = hypothesis.Score(store.data(), parameters.score);
+  report.experiences_seen = seen;
+  report.experiences_stored = store.size();
+  report.statistics = std::move(statistics);
 }
 
-Result<Learner::Stored> Learner::Store(const Experience& experience) {
-  Experience e = experience;
-  e.UnifyObjects();
-  if (auto found = index_.Find(*vocabulary_, e)) {
-    if (!parameters_.weighted) return Stored{*found, false, false};
-    data_->AddWeight(*found, e.weight);
-    stored_[*found].weight += e.weight;
-    return Stored{*found, false, true};
-  }
-  RULELAB_RETURN_IF_ERROR(data_->Add(e));
-  index_.InsertLastFound(data_->size() - 1);
-  stored_.push_back(std::move(e));
-  return Stored{data_->size() - 1, true, true};
+Hypothesis Learner::Impl::SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus) {
+  SearchContext ctx{store.data(), *evaluator, parameters.score, parameters.operators, focus};
+  return search.Run(ctx, std::move(start), parameters.search, rng, &statistics.search);
 }
 
-bool Learner::ExplainedByOutcome(size_t index) const {
+bool Learner::Impl::ExplainedByOutcome(size_t index) const {
   const RuleEvaluation* covering = nullptr;
   size_t position = 0;
-  for (const EvaluationPtr& r : hypothesis_.rules()) {
+  for (const EvaluationPtr& r : hypothesis.rules()) {
     if (index >= r->coverage.size() || !r->coverage.Test(index)) continue;
     if (covering) return false;  // two rules: the default rule takes it
     covering = r.get();
@@ -129,107 +110,146 @@ bool Learner::ExplainedByOutcome(size_t index) const {
   return covering && !covering->noise_only[position];
 }
 
-Status Learner::Update(const Experience& experience) {
-  const auto t0 = Clock::now();
-  RULELAB_ASSIGN_OR_RETURN(Stored stored, Store(experience));
-  ++seen_;
-  ++updates_;
-  BeginStatistics();
-  Relearn(stored);
-  evaluator_->Trim(parameters_.max_cached_rules);
-  EndStatistics(t0);
-  return Status::Ok();
-}
-
-void Learner::Relearn(const Stored& stored) {
-  if (parameters_.mode == LearningMode::kBatch) {
+void Learner::Impl::Relearn(const ExperienceStore::Placement& placed) {
+  if (parameters.mode == LearningMode::kBatch) {
     // From scratch, reseeded: the result is a function of the data alone, so when a dropped
     // duplicate left the data as it was, the rules stay as they are.
-    if (!stored.data_changed && updates_ > 1) return;
-    rng_.Seed(parameters_.seed);
-    hypothesis_ = SearchFrom(Hypothesis(), nullptr);
-    statistics_.searched_from_scratch = true;
+    if (!placed.data_changed && updates > 1) return;
+    rng.Seed(parameters.seed);
+    hypothesis = SearchFrom(Hypothesis(), nullptr);
+    statistics.searched_from_scratch = true;
     return;
   }
-  if (!stored.data_changed) return;
+  if (!placed.data_changed) return;
   // Incremental: bring the rules up to date with the new data, then search from them when
   // the experience tells something the rules do not already say.
   std::vector<EvaluationPtr> refreshed;
-  for (const EvaluationPtr& r : hypothesis_.rules()) {
-    if (EvaluationPtr fresh = evaluator_->Refresh(r)) {
+  for (const EvaluationPtr& r : hypothesis.rules()) {
+    if (EvaluationPtr fresh = evaluator->Refresh(r)) {
       if (!fresh->covered.empty()) refreshed.push_back(fresh);
     }
   }
-  hypothesis_ = Hypothesis(std::move(refreshed));
-  const double count = data_->weight(stored.index);
+  hypothesis = Hypothesis(std::move(refreshed));
+  const double count = store.data().weight(placed.index);
   const bool power_of_two = std::exp2(std::round(std::log2(count))) == count;
-  if (stored.is_new || (power_of_two && !ExplainedByOutcome(stored.index))) {
-    const std::vector<uint32_t> focus = {static_cast<uint32_t>(stored.index)};
-    hypothesis_ = SearchFrom(std::move(hypothesis_), &focus);
-    ++searches_;
-    const int interval = parameters_.incremental.full_search_interval;
-    if (interval > 0 && searches_ % static_cast<uint64_t>(interval) == 0) {
-      hypothesis_ = SearchFrom(std::move(hypothesis_), nullptr);
+  if (placed.is_new || (power_of_two && !ExplainedByOutcome(placed.index))) {
+    const std::vector<uint32_t> focus = {static_cast<uint32_t>(placed.index)};
+    hypothesis = SearchFrom(std::move(hypothesis), &focus);
+    ++searches;
+    const int interval = parameters.incremental.full_search_interval;
+    if (interval > 0 && searches % static_cast<uint64_t>(interval) == 0) {
+      hypothesis = SearchFrom(std::move(hypothesis), nullptr);
     }
   }
-  const IncrementalParameters& inc = parameters_.incremental;
-  if (inc.restart_on_doubling && seen_ >= inc.min_restart_size && seen_ >= 2 * std::max<size_t>(last_restart_size_, 1)) {
-    last_restart_size_ = seen_;
+  const IncrementalParameters& inc = parameters.incremental;
+  if (inc.restart_on_doubling && seen >= inc.min_restart_size && seen >= 2 * std::max<size_t>(last_restart_size, 1)) {
+    last_restart_size = seen;
     Hypothesis fresh = SearchFrom(Hypothesis(), nullptr);
-    statistics_.searched_from_scratch = true;
-    if (fresh.Score(*data_, parameters_.score) > hypothesis_.Score(*data_, parameters_.score)) {
-      hypothesis_ = std::move(fresh);
+    statistics.searched_from_scratch = true;
+    if (fresh.Score(store.data(), parameters.score) > hypothesis.Score(store.data(), parameters.score)) {
+      hypothesis = std::move(fresh);
     }
   }
 }
 
+Learner::Learner(const Vocabulary& vocabulary, LearnerParameters parameters)
+    : impl_(std::make_unique<Impl>(vocabulary, std::move(parameters))) {}
+
+Learner::~Learner() = default;
+
+Result<LearnReport> Learner::Fit(const std::vector<Experience>& experiences) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  // Build the new store aside, so that a bad experience leaves the learner as it was.
+  ExperienceStore store(*m.vocabulary, m.parameters.reduction);
+  for (size_t i = 0; i < experiences.size(); ++i) {
+    if (auto placed = store.Add(experiences[i], m.parameters.weighted); !placed.ok()) {
+      return placed.error().WithContext("experience " + std::to_string(i));
+    }
+  }
+  m.hypothesis = Hypothesis();
+  m.evaluator.reset();  // it refers to the old store's data
+  m.store = std::move(store);
+  m.evaluator = std::make_unique<RuleEvaluator>(m.store.data(), OutcomeParametersOf(m.parameters), &m.profile);
+  m.seen = experiences.size();
+  m.updates = 0;
+  m.searches = 0;
+  m.last_restart_size = m.store.size();
+  m.BeginStatistics();
+  m.rng.Seed(m.parameters.seed);
+  m.hypothesis = m.SearchFrom(Hypothesis(), nullptr);
+  m.statistics.searched_from_scratch = true;
+  m.evaluator->Trim(m.parameters.max_cached_rules);
+  m.EndStatistics(t0);
+  m.Report();
+  return m.report;
+}
+
+Result<LearnReport> Learner::Update(const Experience& experience) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  RULELAB_ASSIGN_OR_RETURN(const ExperienceStore::Placement placed, m.store.Add(experience, m.parameters.weighted));
+  ++m.seen;
+  ++m.updates;
+  m.BeginStatistics();
+  m.Relearn(placed);
+  m.evaluator->Trim(m.parameters.max_cached_rules);
+  m.EndStatistics(t0);
+  m.Report();
+  return m.report;
+}
+
 LearnerState Learner::Save() const {
+  const Impl& m = *impl_;
   LearnerState s;
-  s.parameters = parameters_;
-  s.experiences = stored_;
-  s.experiences_seen = seen_;
-  s.updates = updates_;
-  s.searches = searches_;
-  s.last_restart_size = last_restart_size_;
-  for (const EvaluationPtr& r : hypothesis_.rules()) s.rules.push_back(r->rule);
-  s.rng = rng_.state();
+  s.parameters = m.parameters;
+  s.experiences = m.store.experiences();
+  s.experiences_seen = m.seen;
+  s.updates = m.updates;
+  s.searches = m.searches;
+  s.last_restart_size = m.last_restart_size;
+  for (const EvaluationPtr& r : m.hypothesis.rules()) s.rules.push_back(r->rule);
+  s.rng = m.rng.state();
   return s;
 }
 
 Result<std::unique_ptr<Learner>> Learner::Restore(const Vocabulary& vocabulary, const LearnerState& state) {
   auto learner = std::make_unique<Learner>(vocabulary, state.parameters);
+  Impl& m = *learner->impl_;
   for (size_t i = 0; i < state.experiences.size(); ++i) {
-    Experience e = state.experiences[i];
-    e.UnifyObjects();
-    if (!(e.weight > 0)) return Error::InvalidArgument("experience " + std::to_string(i) + ": weight must be positive");
-    if (learner->index_.Find(vocabulary, e)) {
-      return Error::InvalidArgument("experience " + std::to_string(i) + " duplicates an earlier one under " +
+    const std::string where = "experience " + std::to_string(i);
+    if (!(state.experiences[i].weight > 0)) return Error::InvalidArgument(where + ": weight must be positive");
+    // Unweighted, so that a duplicate is found and changes nothing: a saved store has none.
+    auto placed = m.store.Add(state.experiences[i], /*weighted=*/false);
+    if (!placed.ok()) return placed.error().WithContext(where);
+    if (!placed->is_new) {
+      return Error::InvalidArgument(where + " duplicates an earlier one under " +
                                     ReductionName(state.parameters.reduction) + " reduction");
     }
-    if (Status s = learner->data_->Add(e); !s.ok()) return s.error().WithContext("experience " + std::to_string(i));
-    learner->index_.InsertLastFound(learner->data_->size() - 1);
-    learner->stored_.push_back(std::move(e));
   }
   std::vector<EvaluationPtr> rules;
   for (size_t i = 0; i < state.rules.size(); ++i) {
     if (Status s = ValidateRule(vocabulary, state.rules[i]); !s.ok()) {
       return s.error().WithContext("rule " + std::to_string(i + 1));
     }
-    EvaluationPtr ev = learner->evaluator_->Evaluate(state.rules[i]);
+    EvaluationPtr ev = m.evaluator->Evaluate(state.rules[i]);
     if (!ev) return Error::InvalidArgument("rule " + std::to_string(i + 1) + " covers no stored experience");
     rules.push_back(ev);
   }
-  learner->hypothesis_ = Hypothesis(std::move(rules));
-  learner->seen_ = state.experiences_seen;
-  learner->updates_ = state.updates;
-  learner->searches_ = state.searches;
-  learner->last_restart_size_ = state.last_restart_size;
-  learner->rng_.SetState(state.rng);
+  m.hypothesis = Hypothesis(std::move(rules));
+  m.seen = state.experiences_seen;
+  m.updates = state.updates;
+  m.searches = state.searches;
+  m.last_restart_size = state.last_restart_size;
+  m.rng.SetState(state.rng);
+  m.Report();
+  m.report.changed_rules.clear();  // restored, not learned
   return learner;
 }
 
-RuleSet Learner::rules() const { return hypothesis_.ToRuleSet(*data_); }
-
-double Learner::score() const { return hypothesis_.Score(*data_, parameters_.score); }
+const LearnerParameters& Learner::parameters() const { return impl_->parameters; }
+const Vocabulary& Learner::vocabulary() const { return *impl_->vocabulary; }
+const LearnReport& Learner::report() const { return impl_->report; }
+const std::vector<Experience>& Learner::StoredExperiences() const { return impl_->store.experiences(); }
 
 }  // namespace rulelab::learn

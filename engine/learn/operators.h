@@ -29,18 +29,9 @@
 
 #include "engine/core/rng.h"
 #include "engine/learn/hypothesis.h"
+#include "engine/learn/parameters.h"
 
 namespace rulelab::learn {
-
-struct OperatorParameters {
-  // ExplainExperiences names at most this many changed objects as deictic references
-  // (libPRADA: none at all when 6 or more objects changed).
-  int max_explain_references = 5;
-  // ExplainExperiences includes negated literals over the objects in the first context.
-  bool explain_negations = false;
-  // ExplainExperiences trims its rule literal by literal (Pasula's step 4).
-  bool explain_trim = true;
-};
 
 struct SearchContext {
   const Dataset& data;

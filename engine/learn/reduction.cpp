@@ -10,22 +10,6 @@
 
 namespace rulelab::learn {
 
-const char* ReductionName(Reduction r) {
-  switch (r) {
-    case Reduction::kNone: return "none";
-    case Reduction::kExact: return "exact";
-    case Reduction::kAbstract: return "abstract";
-  }
-  return "none";
-}
-
-std::optional<Reduction> ParseReduction(const std::string& name) {
-  if (name == "none") return Reduction::kNone;
-  if (name == "exact") return Reduction::kExact;
-  if (name == "abstract") return Reduction::kAbstract;
-  return std::nullopt;
-}
-
 namespace {
 
 template <class T>

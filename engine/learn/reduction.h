@@ -20,13 +20,10 @@
 #include <string>
 #include <unordered_map>
 
+#include "engine/learn/parameters.h"
 #include "engine/logic/state.h"
 
 namespace rulelab::learn {
-
-enum class Reduction : uint8_t { kNone, kExact, kAbstract };
-const char* ReductionName(Reduction r);  // "none", "exact", "abstract"
-std::optional<Reduction> ParseReduction(const std::string& name);
 
 // A byte string that two experiences share iff they are identical (weights ignored).
 std::string ExactKey(const Experience& e);

@@ -15,32 +15,10 @@
 
 #include "engine/core/rng.h"
 #include "engine/learn/operators.h"
+#include "engine/learn/parameters.h"
+#include "engine/learn/statistics.h"
 
 namespace rulelab::learn {
-
-struct SearchParameters {
-  int max_steps = 10000;       // operator applications per search
-  double success_bonus = 2.0;  // added to an operator's weight per recent success
-  int success_window = 20;     // how many recent accepted steps count as recent
-};
-
-struct OperatorStatistics {
-  std::string name;
-  double weight = 0;
-  long long applied = 0;     // times chosen
-  long long candidates = 0;  // rule sets proposed
-  long long accepted = 0;    // times its best candidate was taken
-  double seconds = 0;        // proposing and scoring
-};
-
-struct SearchStatistics {
-  std::vector<OperatorStatistics> operators;
-  int steps = 0;
-  int accepted = 0;
-  bool hit_step_cap = false;
-  double initial_score = 0;
-  double final_score = 0;
-};
 
 // The default prior weight of each operator.
 double DefaultOperatorWeight(const std::string& name);

@@ -73,8 +73,8 @@ TEST(Learner, SameDataParametersAndSeedGiveIdenticalRules) {
 TEST(Learner, StatisticsAccountForEveryStep) {
   const Data d = Load("desktop/symbols.dat", "desktop/data.dat");
   Learner learner(d.v, LearnerParameters{});
-  ASSERT_OK(learner.Fit(d.experiences));
-  const auto& s = learner.statistics();
+  ASSERT_OK_AND_ASSIGN(const LearnReport report, learner.Fit(d.experiences));
+  const LearnStatistics& s = report.statistics;
   long long applied = 0, accepted = 0;
   for (const auto& o : s.search.operators) {
     applied += o.applied;
@@ -93,8 +93,8 @@ TEST(Learner, StepCapStopsTheSearch) {
   LearnerParameters p;
   p.search.max_steps = 3;
   Learner learner(d.v, p);
-  ASSERT_OK(learner.Fit(d.experiences));
-  EXPECT_LE(learner.statistics().search.steps, 3);
+  ASSERT_OK_AND_ASSIGN(const LearnReport report, learner.Fit(d.experiences));
+  EXPECT_LE(report.statistics.search.steps, 3);
 }
 
 TEST(Learner, EmptyDataLearnsOnlyTheDefaultRule) {
