@@ -1,6 +1,8 @@
 // Update(): the six settings, reduction without loss, and save / restore.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "engine/learn/learner.h"
 #include "engine/world/rules_world.h"
 #include "test_support.h"
@@ -109,6 +111,70 @@ TEST_F(LearnerUpdateTest, IncrementalTracksBatch) {
   EXPECT_GE(incremental_total, batch_total - 0.01 * std::fabs(batch_total));
 }
 
+// A rule without its probabilities: what makes it the same rule as another.
+Rule Structure(Rule r) {
+  for (Outcome& o : r.outcomes) o.probability = 0;
+  r.noise_probability = 0;
+  return r;
+}
+
+// Each update's report holds the rules, their score on every experience seen, the counts, and
+// as changed rules exactly those that no rule before the update equals but for probabilities.
+TEST_F(LearnerUpdateTest, EachUpdateReportsTheRulesTheirScoreAndWhichAreNew) {
+  ASSERT_OK_AND_ASSIGN(auto all, PrepareAll(v(), trajectory_));
+  for (const char* name : {"batch", "incremental+exact", "incremental+abstract"}) {
+    Learner learner(v(), Setting(name));
+    RuleSet before = learner.rules();
+    int steps_with_new_rules = 0, steps_without = 0;
+    for (size_t t = 0; t < trajectory_.size(); ++t) {
+      ASSERT_OK_AND_ASSIGN(const LearnReport report, learner.Update(trajectory_[t]));
+      const std::vector<PreparedExperience> seen(all.begin(), all.begin() + static_cast<long>(t + 1));
+      const RuleSetScore reference = ScoreRuleSet(report.rules, seen, learner.parameters().score);
+      EXPECT_NEAR(report.score, reference.score, 1e-9 * std::fabs(reference.score)) << name << " step " << t + 1;
+      EXPECT_DOUBLE_EQ(report.rules.default_noise_probability, reference.default_noise_probability);
+      EXPECT_EQ(report.experiences_seen, t + 1);
+      EXPECT_EQ(report.experiences_stored, learner.StoredExperiences().size());
+      EXPECT_EQ(report.rules, learner.rules());
+      std::vector<int> expected;
+      for (size_t i = 0; i < report.rules.rules.size(); ++i) {
+        const Rule now = Structure(report.rules.rules[i]);
+        if (std::none_of(before.rules.begin(), before.rules.end(), [&](const Rule& r) { return Structure(r) == now; })) {
+          expected.push_back(static_cast<int>(i));
+        }
+      }
+      EXPECT_EQ(report.changed_rules, expected) << name << " step " << t + 1;
+      ++(report.changed_rules.empty() ? steps_without : steps_with_new_rules);
+      before = report.rules;
+    }
+    EXPECT_GT(steps_with_new_rules, 0) << name;
+    EXPECT_GT(steps_without, 0) << name;
+  }
+}
+
+TEST_F(LearnerUpdateTest, FitReportsEveryRuleAsNewAndAFailedCallKeepsTheReport) {
+  Learner learner(v(), Setting("batch"));
+  ASSERT_OK_AND_ASSIGN(const LearnReport fitted, learner.Fit({trajectory_.begin(), trajectory_.begin() + 40}));
+  ASSERT_FALSE(fitted.rules.rules.empty());
+  EXPECT_EQ(fitted.changed_rules.size(), fitted.rules.rules.size());
+  EXPECT_EQ(fitted.experiences_seen, 40u);
+  EXPECT_TRUE(fitted.statistics.searched_from_scratch);
+  EXPECT_GT(fitted.statistics.search.steps, 0);
+  // The same data again: the same rules, so none is new.
+  ASSERT_OK_AND_ASSIGN(const LearnReport again, learner.Fit({trajectory_.begin(), trajectory_.begin() + 40}));
+  EXPECT_EQ(again.rules, fitted.rules);
+  EXPECT_TRUE(again.changed_rules.empty());
+  Experience bad = trajectory_[40];
+  bad.pre.SetAtom(GroundAtom(static_cast<SymbolId>(v().size() + 5), {}), true);
+  auto failed = learner.Fit({trajectory_[0], bad});
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.error().message().find("experience 1"), std::string::npos) << failed.error().message();
+  EXPECT_FALSE(learner.Update(bad).ok());
+  EXPECT_EQ(learner.report().rules, again.rules);
+  EXPECT_EQ(learner.report().score, again.score);
+  EXPECT_EQ(learner.report().experiences_seen, 40u);
+  EXPECT_EQ(learner.report().statistics.search.steps, again.statistics.search.steps);
+}
+
 TEST_F(LearnerUpdateTest, ABadExperienceChangesNothing) {
   Learner learner(v(), Setting("incremental+exact"));
   for (size_t t = 0; t < 10; ++t) ASSERT_OK(learner.Update(trajectory_[t]));
@@ -130,6 +196,10 @@ TEST_F(LearnerUpdateTest, ARestoredLearnerContinuesExactly) {
     Learner first(v(), Setting(name));
     for (size_t t = 0; t < 50; ++t) ASSERT_OK(first.Update(trajectory_[t]));
     ASSERT_OK_AND_ASSIGN(std::unique_ptr<Learner> restored, Learner::Restore(v(), first.Save()));
+    EXPECT_EQ(restored->rules(), first.rules()) << name;
+    EXPECT_EQ(restored->score(), first.score()) << name;
+    EXPECT_EQ(restored->experiences_seen(), first.experiences_seen()) << name;
+    EXPECT_TRUE(restored->report().changed_rules.empty()) << name;
     for (size_t t = 50; t < trajectory_.size(); ++t) ASSERT_OK(restored->Update(trajectory_[t]));
 
     EXPECT_EQ(prada::WriteRules(v(), restored->rules()), prada::WriteRules(v(), straight.rules())) << name;
