@@ -98,10 +98,17 @@ std::vector<uint32_t> Hypothesis::Unexplained(const Dataset& data) const {
 
 RuleSet Hypothesis::ToRuleSet(const Dataset& data) const {
   RuleSet rs;
+  ToRuleSet(data, rs);
+  return rs;
+}
+
+void Hypothesis::ToRuleSet(const Dataset& data, RuleSet& rs) const {
+  rs.rules.resize(rules_.size());
   std::vector<uint8_t> count(data.size(), 0);
-  for (const EvaluationPtr& r : rules_) {
-    rs.rules.push_back(r->rule);
-    for (const auto& c : r->covered) count[c.index] = static_cast<uint8_t>(std::min(2, count[c.index] + 1));
+  for (size_t k = 0; k < rules_.size(); ++k) {
+    const RuleEvaluation& r = *rules_[k];
+    rs.rules[k] = r.rule;
+    for (const auto& c : r.covered) count[c.index] = static_cast<uint8_t>(std::min(2, count[c.index] + 1));
   }
   double changed = 0, total = 0;
   for (size_t i = 0; i < data.size(); ++i) {
@@ -110,7 +117,6 @@ RuleSet Hypothesis::ToRuleSet(const Dataset& data) const {
     if (data.at(i).changed()) changed += data.weight(i);
   }
   rs.default_noise_probability = DefaultNoiseProbability(changed, total);
-  return rs;
 }
 
 }  // namespace rulelab::learn

@@ -43,6 +43,8 @@ class Hypothesis {
 
   // The rule set with the default rule's noise probability recomputed from the data.
   RuleSet ToRuleSet(const Dataset& data) const;
+  // The same into `out`, reusing its storage (the learner does this after every update).
+  void ToRuleSet(const Dataset& data, RuleSet& out) const;
 
  private:
   std::vector<EvaluationPtr> rules_;

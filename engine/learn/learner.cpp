@@ -40,6 +40,7 @@ struct Learner::Impl {
         rng(parameters.seed),
         store(v, parameters.reduction),
         evaluator(std::make_unique<RuleEvaluator>(store.data(), OutcomeParametersOf(parameters), &profile)) {
+    blank_statistics.search = search.MakeStatistics();
     Report();
   }
 
@@ -59,6 +60,9 @@ struct Learner::Impl {
   PhaseProfile profile;  // the evaluator adds to it
   std::unique_ptr<RuleEvaluator> evaluator;
   RuleSearch search;
+  // Statistics before a call: the operators named, nothing counted. Copied over `statistics`
+  // at the start of each call, which reuses its storage (no update allocates the names).
+  LearnStatistics blank_statistics;
   Hypothesis hypothesis;
   LearnStatistics statistics;
   LearnReport report;
@@ -70,8 +74,7 @@ struct Learner::Impl {
 
 void Learner::Impl::BeginStatistics() {
   profile = PhaseProfile();
-  statistics = LearnStatistics();
-  statistics.search = search.MakeStatistics();
+  statistics = blank_statistics;
 }
 
 void Learner::Impl::EndStatistics(Clock::time_point t0) {
@@ -80,16 +83,15 @@ void Learner::Impl::EndStatistics(Clock::time_point t0) {
 }
 
 void Learner::Impl::Report() {
-  RuleSet rules = hypothesis.ToRuleSet(store.data());
   report.changed_rules.clear();
-  for (size_t i = 0; i < rules.rules.size(); ++i) {
-    if (!StructurallyIn(rules.rules[i], report.rules)) report.changed_rules.push_back(static_cast<int>(i));
+  for (size_t i = 0; i < hypothesis.size(); ++i) {
+    if (!StructurallyIn(hypothesis.rules()[i]->rule, report.rules)) report.changed_rules.push_back(static_cast<int>(i));
   }
-  report.rules = std::move(rules);
+  hypothesis.ToRuleSet(store.data(), report.rules);
   report.score = hypothesis.Score(store.data(), parameters.score);
   report.experiences_seen = seen;
   report.experiences_stored = store.size();
-  report.statistics = std::move(statistics);
+  report.statistics = statistics;
 }
 
 Hypothesis Learner::Impl::SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus) {
