@@ -45,13 +45,18 @@ struct Learner::Impl {
   }
 
   void BeginStatistics();
-  void EndStatistics(Clock::time_point t0);
   Hypothesis SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus);
+  // Batch learning (the thesis's Algorithm 2): the search from the default rule alone, with
+  // the generator reseeded, so that the rules are a function of the data.
+  void RelearnFromScratch();
   bool ExplainedByOutcome(size_t index) const;
   void Relearn(const ExperienceStore::Placement& placed);
   // Brings `report` up to date with the hypothesis, the store and the call's statistics;
   // the rules that were not in the report's previous rules are the changed ones.
   void Report();
+  // The end of every Fit and Update: the cache trimmed, the call's statistics closed (it
+  // began at t0), the report brought up to date.
+  const LearnReport& Finish(Clock::time_point t0);
 
   const Vocabulary* vocabulary;
   LearnerParameters parameters;
@@ -77,9 +82,12 @@ void Learner::Impl::BeginStatistics() {
   statistics = blank_statistics;
 }
 
-void Learner::Impl::EndStatistics(Clock::time_point t0) {
+const LearnReport& Learner::Impl::Finish(Clock::time_point t0) {
+  evaluator->Trim(parameters.max_cached_rules);
   statistics.phases = profile;
   statistics.seconds = SecondsSince(t0);
+  Report();
+  return report;
 }
 
 void Learner::Impl::Report() {
@@ -99,6 +107,14 @@ Hypothesis Learner::Impl::SearchFrom(Hypothesis start, const std::vector<uint32_
   return search.Run(ctx, std::move(start), parameters.search, rng, &statistics.search);
 }
 
+void Learner::Impl::RelearnFromScratch() {
+  rng.Seed(parameters.seed);
+  hypothesis = SearchFrom(Hypothesis(), nullptr);
+  statistics.searched_from_scratch = true;
+}
+
+// Whether stored experience `index` is covered by exactly one rule and explained by one of
+// its outcomes, not only by its noise outcome.
 bool Learner::Impl::ExplainedByOutcome(size_t index) const {
   const RuleEvaluation* covering = nullptr;
   size_t position = 0;
@@ -117,14 +133,13 @@ void Learner::Impl::Relearn(const ExperienceStore::Placement& placed) {
     // From scratch, reseeded: the result is a function of the data alone, so when a dropped
     // duplicate left the data as it was, the rules stay as they are.
     if (!placed.data_changed && updates > 1) return;
-    rng.Seed(parameters.seed);
-    hypothesis = SearchFrom(Hypothesis(), nullptr);
-    statistics.searched_from_scratch = true;
+    RelearnFromScratch();
     return;
   }
   if (!placed.data_changed) return;
-  // Incremental: bring the rules up to date with the new data, then search from them when
-  // the experience tells something the rules do not already say.
+  // Incremental (the thesis's Algorithm 3 with (a)-(d) of learner.h): bring the rules up to
+  // date with the new data, then search from them when the experience tells something the
+  // rules do not already say.
   std::vector<EvaluationPtr> refreshed;
   for (const EvaluationPtr& r : hypothesis.rules()) {
     if (EvaluationPtr fresh = evaluator->Refresh(r)) {
@@ -178,13 +193,8 @@ Result<LearnReport> Learner::Fit(const std::vector<Experience>& experiences) {
   m.searches = 0;
   m.last_restart_size = m.store.size();
   m.BeginStatistics();
-  m.rng.Seed(m.parameters.seed);
-  m.hypothesis = m.SearchFrom(Hypothesis(), nullptr);
-  m.statistics.searched_from_scratch = true;
-  m.evaluator->Trim(m.parameters.max_cached_rules);
-  m.EndStatistics(t0);
-  m.Report();
-  return m.report;
+  m.RelearnFromScratch();
+  return m.Finish(t0);
 }
 
 Result<LearnReport> Learner::Update(const Experience& experience) {
@@ -195,10 +205,7 @@ Result<LearnReport> Learner::Update(const Experience& experience) {
   ++m.updates;
   m.BeginStatistics();
   m.Relearn(placed);
-  m.evaluator->Trim(m.parameters.max_cached_rules);
-  m.EndStatistics(t0);
-  m.Report();
-  return m.report;
+  return m.Finish(t0);
 }
 
 LearnerState Learner::Save() const {
