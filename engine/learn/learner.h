@@ -44,7 +44,7 @@
 
 namespace rulelab::learn {
 
-// What the learner knows after a Fit or Update: a value, a copy of the learner's own.
+// What the learner knows after a Fit or Update. A value; the learner keeps its own (report()).
 struct LearnReport {
   RuleSet rules;  // the current rule set, the default rule's parameters recomputed from the data
   // Indices into rules.rules of the rules that are new or changed: no rule of the rule set
@@ -91,7 +91,8 @@ class Learner {
 
   const LearnerParameters& parameters() const;
   const Vocabulary& vocabulary() const;
-  // The report of the last successful Fit or Update (of a fresh learner: no rules).
+  // The report of the last successful Fit or Update (fresh: no rules; restored: see Restore).
+  // References returned here stay valid until the next Fit or Update.
   const LearnReport& report() const;
   const RuleSet& rules() const { return report().rules; }
   double score() const { return report().score; }

@@ -40,7 +40,7 @@ struct PhaseProfile {
 struct LearnStatistics {
   SearchStatistics search;
   PhaseProfile phases;
-  double seconds = 0;                   // the whole call, storing the experience included
+  double seconds = 0;                   // the whole call (storing included), but its report
   bool searched_from_scratch = false;
 };
 
