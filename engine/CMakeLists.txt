@@ -31,6 +31,8 @@ add_library(rulelab_engine
   learn/search.cpp
   learn/learner.cpp
   learn/reduction.cpp
+  learn/parameters.cpp
+  learn/experience_store.cpp
   world/rules_world.cpp
   world/ppddl_world.cpp
   experiment/experiment.cpp
