@@ -1,15 +1,70 @@
-// JSON of experiments: the summary (mean and standard deviation per setting and step) that
+// JSON of experiments: the creation request (POST /api/v1/experiments), an experiment as the
+// server shows it, and the summary (mean and standard deviation per setting and step) that
 // `rulelab experiment` writes as summary.json and the server serves.
+//
+// Request: {"world":{...as for a session...},"settings":"all"|["batch",...],"runs":50,
+//           "steps":100,"seed":1,"learner":{...learner parameters, but no seed...}}
+// every member optional (the defaults shown; the learner's defaults are LearnerParameters').
 #pragma once
 
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "api/json_mapping.h"
+#include "api/session_json.h"
 #include "engine/experiment/experiment.h"
 
 namespace rulelab::api {
+
+inline constexpr int kMaxExperimentRuns = 200;
+inline constexpr int kMaxExperimentSteps = 1000;
+
+struct ExperimentRequest {
+  WorldRequest world;
+  std::vector<std::string> settings = learn::AllSettingNames();
+  int runs = 50;                    // [1, kMaxExperimentRuns]
+  int steps = 100;                  // [1, kMaxExperimentSteps]
+  uint64_t seed = 1;
+  learn::LearnerParameters learner;  // its seed, mode and reduction are set per run and setting
+};
+
+// Strict, as the other requests; the settings' names are checked by ValidateSpec.
+Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j);
+Result<ExperimentRequest> ExperimentRequestFromBody(std::string_view body);
+// Normalised: everything the runs depend on, so that the stored request alone runs the
+// experiment again (after a restart) with the same results.
+Json ToJson(const ExperimentRequest& r);
+std::string ExperimentRequestText(const ExperimentRequest& r);
+// The experiment the request describes (`jobs` left at its default).
+ExperimentSpec ToExperimentSpec(const ExperimentRequest& r);
 
 // {"settings":[...],"runs","steps","seed","seconds","cancelled",
 //  "summary":{"<setting>":[{"step","mean_seconds","sd_seconds","mean_score","sd_score",
 //                           "mean_experiences_stored","mean_rules"}...]}}
 Json SummaryJson(const ExperimentResult& r);
+std::string SummaryText(const ExperimentResult& r);
+
+// An experiment as GET /api/v1/experiments/{id} shows it.
+struct ExperimentStatus {
+  std::string id;
+  double created = 0;
+  std::string status;     // "running", "done", "cancelled", "failed"
+  int runs_done = 0;
+  int runs = 0;
+  std::string request;    // JSON text of the normalised request, as stored
+  std::string error;      // when failed
+  std::string summary;    // SummaryText, when done; empty otherwise
+};
+// {"id","created","status","runs_done","runs","request"[,"error"][,"summary"]}: the summary only
+// when `with_summary` (it may be large).
+std::string ExperimentText(const ExperimentStatus& e, bool with_summary);
+std::string ExperimentBody(const ExperimentStatus& e, bool with_summary);  // {"experiment":...}
+std::string ExperimentListBody(const std::vector<ExperimentStatus>& all);  // {"experiments":[...]}
+std::string ExperimentProgressEvent(int runs_done, int runs);              // {"runs_done","runs"}
+// The runs asked for (the stored request's "runs") and done (the summary's) of an experiment
+// read back from the store; 0 for what a stored text does not say.
+int StoredRuns(std::string_view request);
+int StoredRunsDone(std::string_view summary);
 
 }  // namespace rulelab::api

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "api/json_check.h"
 #include "engine/formats/prada_symbols.h"
 #include "engine/formats/prada_text.h"
 
@@ -12,60 +13,7 @@ namespace rulelab::api {
 
 namespace {
 
-std::string Member(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-std::string Index(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-Error Bad(const std::string& path, const std::string& what) {
-  return Error::InvalidArgument((path.empty() ? std::string("body") : path) + ": " + what, path);
-}
-
-// Checks that j is an object whose members are all in `allowed` and include `required`.
-Status CheckObject(const Json& j, const std::string& path, std::initializer_list<const char*> allowed,
-                   std::initializer_list<const char*> required = {}) {
-  if (!j.is_object()) return Bad(path, "expected an object");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || it.key() == a;
-    if (!ok) return Bad(Member(path, it.key()), "unknown member '" + it.key() + "'");
-  }
-  for (const char* r : required) {
-    if (!j.contains(r)) return Bad(Member(path, r), "missing");
-  }
-  return Status::Ok();
-}
-
-Result<std::string> GetString(const Json& j, const std::string& path) {
-  if (!j.is_string()) return Bad(path, "expected a string");
-  return j.get<std::string>();
-}
-
-Result<double> GetNumber(const Json& j, const std::string& path) {
-  if (!j.is_number()) return Bad(path, "expected a number");
-  const double x = j.get<double>();
-  if (!std::isfinite(x)) return Bad(path, "expected a finite number");
-  return x;
-}
-
-Result<long long> GetInteger(const Json& j, const std::string& path, long long lo, long long hi) {
-  if (!j.is_number_integer()) return Bad(path, "expected an integer");
-  long long x;
-  if (j.is_number_unsigned()) {
-    const auto u = j.get<unsigned long long>();
-    if (u > static_cast<unsigned long long>(hi)) return Bad(path, "must be at most " + std::to_string(hi));
-    x = static_cast<long long>(u);
-  } else {
-    x = j.get<long long>();
-  }
-  if (x < lo || x > hi) return Bad(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
-}
-
-Result<const Json*> GetArray(const Json& j, const std::string& path) {
-  if (!j.is_array()) return Bad(path, "expected an array");
-  return &j;
-}
+using namespace check;
 
 Result<SymbolId> GetSymbol(const Vocabulary& v, const Json& j, const std::string& path) {
   RULELAB_ASSIGN_OR_RETURN(std::string name, GetString(j, path));
@@ -128,9 +76,10 @@ bool HasValue(Relation r) {
 
 Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
-Json ErrorJson(const Error& e) {
-  Json err = {{"code", ErrorCodeName(e.code())}, {"message", e.message()}};
-  err["field"] = e.field().empty() ? Json(nullptr) : Json(e.field());
+Json ErrorJson(const Error& e) { return ErrorJson(ErrorCodeName(e.code()), e.message(), e.field()); }
+
+Json ErrorJson(const std::string& code, const std::string& message, const std::string& field) {
+  Json err = {{"code", code}, {"message", message}, {"field", field.empty() ? Json(nullptr) : Json(field)}};
   return {{"error", err}};
 }
 

@@ -62,7 +62,9 @@ Json ToJson(const RuleSetScore& s, size_t num_experiences);
 // A JSON number for a double that may be infinite (a zero likelihood): null then.
 Json Number(double x);
 
-// {"error":{"code":..., "message":..., "field":...}}
+// {"error":{"code":..., "message":..., "field":...}}, field null when empty: the one error body
+// of the API. The code is ErrorCodeName's, or one the server adds ("busy", "unauthorized", ...).
 Json ErrorJson(const Error& e);
+Json ErrorJson(const std::string& code, const std::string& message, const std::string& field = "");
 
 }  // namespace rulelab::api

@@ -1,16 +1,14 @@
 #include "api/learner_json.h"
 
 #include <cmath>
-#include <set>
+
+#include "api/json_check.h"
 
 namespace rulelab::api {
 
 namespace {
 
-Error Bad(const std::string& path, const std::string& what) {
-  return Error::InvalidArgument((path.empty() ? std::string("body") : path) + ": " + what, path);
-}
-std::string Member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+using namespace check;
 
 Result<double> Positive(const Json& j, const std::string& path, bool allow_zero) {
   if (!j.is_number()) return Bad(path, "expected a number");
@@ -18,15 +16,6 @@ Result<double> Positive(const Json& j, const std::string& path, bool allow_zero)
   if (!std::isfinite(x) || x < 0 || (!allow_zero && x == 0)) {
     return Bad(path, allow_zero ? "must be a non-negative number" : "must be a positive number");
   }
-  return x;
-}
-
-Result<uint64_t> Unsigned(const Json& j, const std::string& path, uint64_t max) {
-  if (!j.is_number_integer() || (j.is_number_integer() && !j.is_number_unsigned() && j.get<long long>() < 0)) {
-    return Bad(path, "expected a non-negative integer");
-  }
-  const uint64_t x = j.get<uint64_t>();
-  if (x > max) return Bad(path, "must be at most " + std::to_string(max));
   return x;
 }
 
@@ -59,8 +48,7 @@ Result<learn::LearnerParameters> LearnerParametersFromJson(const Json& j, const 
       if (!r) return Bad(mp, "must be \"none\", \"exact\" or \"abstract\"");
       p.reduction = *r;
     } else if (k == "weighted") {
-      if (!x.is_boolean()) return Bad(mp, "expected true or false");
-      p.weighted = x.get<bool>();
+      RULELAB_ASSIGN_OR_RETURN(p.weighted, GetBool(x, mp));
     } else if (k == "alpha") {
       RULELAB_ASSIGN_OR_RETURN(p.score.alpha, Positive(x, mp, true));
     } else if (k == "p_min") {
@@ -70,11 +58,11 @@ Result<learn::LearnerParameters> LearnerParametersFromJson(const Json& j, const 
       RULELAB_ASSIGN_OR_RETURN(p.score.p_min_default, Positive(x, mp, false));
       if (p.score.p_min_default >= 0.01) return Bad(mp, "must be below 0.01 (the no-change likelihood is 100 times it)");
     } else if (k == "max_steps") {
-      RULELAB_ASSIGN_OR_RETURN(uint64_t steps, Unsigned(x, mp, 1000000));
+      RULELAB_ASSIGN_OR_RETURN(uint64_t steps, GetUnsigned(x, mp, 1000000));
       if (steps == 0) return Bad(mp, "must be at least 1");
       p.search.max_steps = static_cast<int>(steps);
     } else if (k == "seed") {
-      RULELAB_ASSIGN_OR_RETURN(p.seed, Unsigned(x, mp, UINT64_MAX));
+      RULELAB_ASSIGN_OR_RETURN(p.seed, GetUnsigned(x, mp, UINT64_MAX));
     } else {
       return Bad(mp, "unknown member '" + k + "'");
     }
@@ -99,17 +87,10 @@ Json SaveLearner(const Vocabulary& v, const learn::LearnerState& s) {
 }
 
 Result<SavedLearner> LoadSavedLearner(const Json& j) {
-  if (!j.is_object()) return Bad("", "expected an object");
-  for (const char* k : {"format", "version", "symbols", "parameters", "experiences", "experiences_seen", "updates",
-                        "searches", "last_restart_size", "rules", "rng"}) {
-    if (!j.contains(k)) return Bad(k, "missing");
-  }
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    static const std::set<std::string> kKnown = {"format",     "version", "symbols",           "parameters",
-                                                 "experiences", "experiences_seen", "updates", "searches",
-                                                 "last_restart_size", "rules", "rng"};
-    if (!kKnown.count(it.key())) return Bad(it.key(), "unknown member '" + it.key() + "'");
-  }
+  static constexpr std::initializer_list<const char*> kMembers = {
+      "format",   "version", "symbols", "parameters", "experiences", "experiences_seen", "updates",
+      "searches", "last_restart_size", "rules", "rng"};
+  RULELAB_RETURN_IF_ERROR(CheckObject(j, "", kMembers, kMembers));
   if (j["format"] != "rulelab-learner") return Bad("format", "not a saved rulelab learner");
   if (j["version"] != kLearnerFormatVersion) {
     return Bad("version", "version " + j["version"].dump() + " is not supported (this rulelab reads version " +
@@ -121,10 +102,10 @@ Result<SavedLearner> LoadSavedLearner(const Json& j) {
   learn::LearnerState& s = out.state;
   RULELAB_ASSIGN_OR_RETURN(s.parameters, LearnerParametersFromJson(j["parameters"], "parameters"));
   RULELAB_ASSIGN_OR_RETURN(s.experiences, ExperiencesFromJson(*out.vocabulary, j["experiences"], "experiences"));
-  RULELAB_ASSIGN_OR_RETURN(s.experiences_seen, Unsigned(j["experiences_seen"], "experiences_seen", UINT64_MAX));
-  RULELAB_ASSIGN_OR_RETURN(s.updates, Unsigned(j["updates"], "updates", UINT64_MAX));
-  RULELAB_ASSIGN_OR_RETURN(s.searches, Unsigned(j["searches"], "searches", UINT64_MAX));
-  RULELAB_ASSIGN_OR_RETURN(s.last_restart_size, Unsigned(j["last_restart_size"], "last_restart_size", UINT64_MAX));
+  RULELAB_ASSIGN_OR_RETURN(s.experiences_seen, GetUnsigned(j["experiences_seen"], "experiences_seen", UINT64_MAX));
+  RULELAB_ASSIGN_OR_RETURN(s.updates, GetUnsigned(j["updates"], "updates", UINT64_MAX));
+  RULELAB_ASSIGN_OR_RETURN(s.searches, GetUnsigned(j["searches"], "searches", UINT64_MAX));
+  RULELAB_ASSIGN_OR_RETURN(s.last_restart_size, GetUnsigned(j["last_restart_size"], "last_restart_size", UINT64_MAX));
   const Json& rules = j["rules"];
   if (!rules.is_array()) return Bad("rules", "expected an array");
   for (size_t i = 0; i < rules.size(); ++i) {
@@ -134,9 +115,17 @@ Result<SavedLearner> LoadSavedLearner(const Json& j) {
   const Json& rng = j["rng"];
   if (!rng.is_array() || rng.size() != 4) return Bad("rng", "expected four unsigned 64-bit integers");
   for (size_t i = 0; i < 4; ++i) {
-    RULELAB_ASSIGN_OR_RETURN(s.rng[i], Unsigned(rng[i], "rng[" + std::to_string(i) + "]", UINT64_MAX));
+    RULELAB_ASSIGN_OR_RETURN(s.rng[i], GetUnsigned(rng[i], "rng[" + std::to_string(i) + "]", UINT64_MAX));
   }
   return out;
+}
+
+std::string SavedLearnerText(const Vocabulary& v, const learn::LearnerState& state) {
+  return SaveLearner(v, state).dump();
+}
+
+Result<SavedLearner> LoadSavedLearnerText(std::string_view text) {
+  return LoadSavedLearner(Json::parse(text, nullptr, /*allow_exceptions=*/false));
 }
 
 }  // namespace rulelab::api

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include "api/json_mapping.h"
 #include "engine/learn/learner.h"
@@ -30,5 +32,9 @@ struct SavedLearner {
   learn::LearnerState state;
 };
 Result<SavedLearner> LoadSavedLearner(const Json& j);
+
+// The same as JSON text (a session's stored snapshots, server/store.h).
+std::string SavedLearnerText(const Vocabulary& v, const learn::LearnerState& state);
+Result<SavedLearner> LoadSavedLearnerText(std::string_view text);
 
 }  // namespace rulelab::api

@@ -4,19 +4,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/formats/prada_symbols.h"
+#include "api/json_check.h"
+#include "engine/world/desk/builtins.h"
 
 namespace rulelab::api {
-
-// The embedded data files, generated from data/ by api/CMakeLists.txt.
-namespace desk_data {
-struct File {
-  const char* path;  // relative to data/
-  const char* text;
-};
-extern const File kFiles[];
-extern const size_t kNumFiles;
-}  // namespace desk_data
 
 namespace {
 
@@ -25,48 +16,7 @@ using desk::ObjectKind;
 using desk::Placement;
 using desk::ScenarioDescription;
 
-std::string Member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string Index(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-Error Bad(const std::string& path, const std::string& what) {
-  return Error::InvalidArgument((path.empty() ? std::string("scenario") : path) + ": " + what, path);
-}
-
-Status CheckObject(const Json& j, const std::string& path, std::initializer_list<const char*> allowed,
-                   std::initializer_list<const char*> required) {
-  if (!j.is_object()) return Bad(path, "expected an object");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool known = false;
-    for (const char* a : allowed) known = known || it.key() == a;
-    if (!known) return Bad(Member(path, it.key()), "unknown member '" + it.key() + "'");
-  }
-  for (const char* r : required) {
-    if (!j.contains(r)) return Bad(Member(path, r), "missing");
-  }
-  return Status::Ok();
-}
-
-Result<double> GetNumber(const Json& j, const std::string& path) {
-  if (!j.is_number()) return Bad(path, "expected a number");
-  const double x = j.get<double>();
-  if (!std::isfinite(x)) return Bad(path, "expected a finite number");
-  return x;
-}
-
-Result<int> GetInteger(const Json& j, const std::string& path, long long lo, long long hi) {
-  if (!j.is_number_integer()) return Bad(path, "expected an integer");
-  if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
-    return Bad(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  const long long x = j.get<long long>();
-  if (x < lo || x > hi) return Bad(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return static_cast<int>(x);
-}
-
-Result<std::string> GetString(const Json& j, const std::string& path) {
-  if (!j.is_string()) return Bad(path, "expected a string");
-  return j.get<std::string>();
-}
+using namespace check;
 
 Result<std::array<double, 2>> GetPoint(const Json& j, const std::string& path) {
   if (!j.is_array() || j.size() != 2) return Bad(path, "expected [x, y] in metres");
@@ -105,8 +55,7 @@ Result<DeskObject> ObjectFromJson(const Json& j, const std::string& path) {
   if (placements == 0) return Bad(path, "missing a placement (at, on, in, floor or held)");
   if (j.contains("closed")) {
     if (o.kind != ObjectKind::kBox) return Bad(Member(path, "closed"), "only boxes have a lid");
-    if (!j["closed"].is_boolean()) return Bad(Member(path, "closed"), "expected true or false");
-    o.closed = j["closed"].get<bool>();
+    RULELAB_ASSIGN_OR_RETURN(o.closed, GetBool(j["closed"], Member(path, "closed")));
   }
   return o;
 }
@@ -136,8 +85,8 @@ Json ScenarioToJson(const ScenarioDescription& d) {
 }
 
 Result<ScenarioDescription> ScenarioFromJson(const Json& j, const std::string& path) {
-  RULELAB_RETURN_IF_ERROR(
-      CheckObject(j, path, {"name", "notes", "table", "objects", "noise", "settle_limit"}, {"table", "objects"}));
+  RULELAB_RETURN_IF_ERROR(CheckObject(j, path, {"name", "notes", "table", "objects", "noise", "settle_limit"},
+                                      {"table", "objects"}, "scenario"));
   ScenarioDescription d;
   if (j.contains("name")) {
     RULELAB_ASSIGN_OR_RETURN(d.name, GetString(j["name"], Member(path, "name")));
@@ -196,57 +145,20 @@ Result<ScenarioDescription> ParseScenario(std::string_view text, const std::stri
   return d;
 }
 
-namespace {
-
-const char* EmbeddedFile(const std::string& relative) {
-  for (size_t i = 0; i < desk_data::kNumFiles; ++i) {
-    if (relative == desk_data::kFiles[i].path) return desk_data::kFiles[i].text;
-  }
-  return nullptr;
-}
-
-}  // namespace
-
-std::vector<std::string> BuiltinScenarioNames() {
-  std::vector<std::string> names;
-  const std::string prefix = "scenarios/", suffix = ".json";
-  for (size_t i = 0; i < desk_data::kNumFiles; ++i) {
-    const std::string p = desk_data::kFiles[i].path;
-    if (p.rfind(prefix, 0) == 0 && p.size() > prefix.size() + suffix.size()) {
-      names.push_back(p.substr(prefix.size(), p.size() - prefix.size() - suffix.size()));
-    }
-  }
-  return names;
-}
-
 Result<ScenarioDescription> LoadScenario(const std::string& name_or_path) {
   const bool file = name_or_path.find('/') != std::string::npos ||
                     (name_or_path.size() >= 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
   if (!file) {
-    const char* text = EmbeddedFile("scenarios/" + name_or_path + ".json");
-    if (text == nullptr) {
-      std::string names;
-      for (const std::string& n : BuiltinScenarioNames()) names += (names.empty() ? "" : ", ") + n;
-      return Error::NotFound("no built-in scenario '" + name_or_path + "' (" + names + "; or a path to a .json file)");
-    }
-    return ParseScenario(text, "data/scenarios/" + name_or_path + ".json");
+    if (auto builtin = desk::FindBuiltinScenario(name_or_path)) return *std::move(builtin);
+    std::string names;
+    for (const std::string& n : desk::BuiltinScenarioNames()) names += (names.empty() ? "" : ", ") + n;
+    return Error::NotFound("no built-in scenario '" + name_or_path + "' (" + names + "; or a path to a .json file)");
   }
   std::ifstream in(name_or_path, std::ios::binary);
   if (!in) return Error::Io("cannot open '" + name_or_path + "'");
   std::stringstream text;
   text << in.rdbuf();
   return ParseScenario(text.str(), name_or_path);
-}
-
-std::string_view DeskSymbolsText() { return EmbeddedFile("worlds/desk/symbols.dat"); }
-
-std::shared_ptr<const Vocabulary> DeskVocabulary() {
-  // The embedded file is checked by the tests, so parsing it cannot fail in a built library.
-  static const std::shared_ptr<const Vocabulary> v = [] {
-    auto parsed = prada::ParseSymbols(DeskSymbolsText(), "data/worlds/desk/symbols.dat");
-    return std::make_shared<const Vocabulary>(parsed.ok() ? std::move(parsed).value() : Vocabulary{});
-  }();
-  return v;
 }
 
 }  // namespace rulelab::api

@@ -1,5 +1,4 @@
-// JSON of desk-world scenarios (engine/world/desk/scenario.h), the built-in scenarios and the
-// desk world's symbols.
+// JSON of desk-world scenarios (engine/world/desk/scenario.h).
 //
 //   {"name": "thesis", "notes": "...",
 //    "table": {"id": 60, "size": 4, "width": 0.70, "depth": 0.50},
@@ -19,16 +18,12 @@
 // defaults of scenario.h when left out. Reading is strict: an unknown member, a wrong type or a
 // meaningless value is an Error whose field() is the JSON path ("objects[2].on").
 //
-// The built-in scenarios are the files data/scenarios/<name>.json and the symbols are
-// data/worlds/desk/symbols.dat, embedded into the library when it is built (api/CMakeLists.txt),
-// so that the CLI, the server and the tests find them wherever they run; the files stay the one
-// source.
+// The built-in scenarios are defined in engine/world/desk/builtins.h; the files
+// data/scenarios/<name>.json are their JSON form (ScenarioToJson), which a test keeps equal.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "api/json_mapping.h"
 #include "engine/world/desk/scenario.h"
@@ -41,15 +36,9 @@ Result<desk::ScenarioDescription> ScenarioFromJson(const Json& j, const std::str
 // The same from JSON text; `source` names it in parse errors.
 Result<desk::ScenarioDescription> ParseScenario(std::string_view text, const std::string& source);
 
-// "thesis", "tower", "balls".
-std::vector<std::string> BuiltinScenarioNames();
-// A built-in scenario by name, or a scenario file when `name_or_path` ends in ".json" or contains
-// a '/'. NotFound for an unknown name (the message lists the built-in ones), Io for a file that
-// cannot be read.
+// A built-in scenario (engine/world/desk/builtins.h) by name, or a scenario file when
+// `name_or_path` ends in ".json" or contains a '/'. NotFound for an unknown name (the message
+// lists the built-in ones), Io for a file that cannot be read.
 Result<desk::ScenarioDescription> LoadScenario(const std::string& name_or_path);
-
-// The desk world's symbols file (data/worlds/desk/symbols.dat) as text, and parsed once.
-std::string_view DeskSymbolsText();
-std::shared_ptr<const Vocabulary> DeskVocabulary();
 
 }  // namespace rulelab::api

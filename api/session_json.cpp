@@ -1,19 +1,16 @@
 #include "api/session_json.h"
 
 #include <cctype>
+#include <cmath>
 
+#include "api/json_check.h"
 #include "api/learner_json.h"
 
 namespace rulelab::api {
 
 namespace {
 
-Error Bad(const std::string& path, const std::string& what) { return Error::InvalidArgument(path + ": " + what, path); }
-
-Result<std::string> Text(const Json& j, const std::string& path) {
-  if (!j.is_string()) return Bad(path, "expected a string");
-  return j.get<std::string>();
-}
+using namespace check;
 
 // Built-in names are single path components of letters, digits, '-' and '_'.
 bool SafeName(const std::string& s) {
@@ -24,11 +21,13 @@ bool SafeName(const std::string& s) {
   return true;
 }
 
-Result<WorldRequest> WorldFromJson(const Json& j) {
+}  // namespace
+
+Result<WorldRequest> WorldRequestFromJson(const Json& j) {
   WorldRequest w;
   if (!j.is_object()) return Bad("world", "expected an object");
   if (j.contains("kind")) {
-    RULELAB_ASSIGN_OR_RETURN(w.kind, Text(j["kind"], "world.kind"));
+    RULELAB_ASSIGN_OR_RETURN(w.kind, GetString(j["kind"], "world.kind"));
   }
   auto allow = [&](std::initializer_list<const char*> keys) -> Status {
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -41,14 +40,14 @@ Result<WorldRequest> WorldFromJson(const Json& j) {
   if (w.kind == "desk") {
     RULELAB_RETURN_IF_ERROR(allow({"scenario"}));
     if (j.contains("scenario")) {
-      RULELAB_ASSIGN_OR_RETURN(w.scenario, Text(j["scenario"], "world.scenario"));
+      RULELAB_ASSIGN_OR_RETURN(w.scenario, GetString(j["scenario"], "world.scenario"));
     }
     if (!SafeName(w.scenario)) return Bad("world.scenario", "not a scenario name");
   } else if (w.kind == "rules") {
     RULELAB_RETURN_IF_ERROR(allow({"name", "symbols", "rules", "state", "noise"}));
     w.scenario.clear();
     if (j.contains("name")) {
-      RULELAB_ASSIGN_OR_RETURN(w.name, Text(j["name"], "world.name"));
+      RULELAB_ASSIGN_OR_RETURN(w.name, GetString(j["name"], "world.name"));
       if (!SafeName(w.name)) return Bad("world.name", "not a world name");
       for (const char* k : {"symbols", "rules", "state"}) {
         if (j.contains(k)) return Bad(std::string("world.") + k, "give either a name or the three files");
@@ -57,12 +56,12 @@ Result<WorldRequest> WorldFromJson(const Json& j) {
       for (const char* k : {"symbols", "rules", "state"}) {
         if (!j.contains(k)) return Bad(std::string("world.") + k, "missing (or give a built-in world's name)");
       }
-      RULELAB_ASSIGN_OR_RETURN(w.symbols, Text(j["symbols"], "world.symbols"));
-      RULELAB_ASSIGN_OR_RETURN(w.rules, Text(j["rules"], "world.rules"));
-      RULELAB_ASSIGN_OR_RETURN(w.state, Text(j["state"], "world.state"));
+      RULELAB_ASSIGN_OR_RETURN(w.symbols, GetString(j["symbols"], "world.symbols"));
+      RULELAB_ASSIGN_OR_RETURN(w.rules, GetString(j["rules"], "world.rules"));
+      RULELAB_ASSIGN_OR_RETURN(w.state, GetString(j["state"], "world.state"));
     }
     if (j.contains("noise")) {
-      RULELAB_ASSIGN_OR_RETURN(w.noise, Text(j["noise"], "world.noise"));
+      RULELAB_ASSIGN_OR_RETURN(w.noise, GetString(j["noise"], "world.noise"));
       if (w.noise != "flip" && w.noise != "none") return Bad("world.noise", "must be \"flip\" or \"none\"");
     }
   } else if (w.kind == "data") {
@@ -71,7 +70,7 @@ Result<WorldRequest> WorldFromJson(const Json& j) {
     w.noise.clear();
     if (!j.contains("symbols")) return Bad("world.symbols", "missing");
     if (!j.contains("experiences")) return Bad("world.experiences", "missing");
-    RULELAB_ASSIGN_OR_RETURN(w.symbols, Text(j["symbols"], "world.symbols"));
+    RULELAB_ASSIGN_OR_RETURN(w.symbols, GetString(j["symbols"], "world.symbols"));
     const Json& e = j["experiences"];
     if (e.is_string()) {
       w.experiences_text = e.get<std::string>();
@@ -85,8 +84,6 @@ Result<WorldRequest> WorldFromJson(const Json& j) {
   }
   return w;
 }
-
-}  // namespace
 
 learn::LearnerParameters DefaultSessionLearner() {
   learn::LearnerParameters p;
@@ -102,7 +99,7 @@ Result<SessionRequest> SessionRequestFromJson(const Json& j) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     if (k == "world") {
-      RULELAB_ASSIGN_OR_RETURN(r.world, WorldFromJson(it.value()));
+      RULELAB_ASSIGN_OR_RETURN(r.world, WorldRequestFromJson(it.value()));
     } else if (k == "learner") {
       if (it.value().is_object() && it.value().contains("seed")) {
         return Bad("learner.seed", "the session's \"seed\" seeds its learner; give it at the top level");
@@ -114,7 +111,7 @@ Result<SessionRequest> SessionRequestFromJson(const Json& j) {
       }
       r.seed = it.value().get<uint64_t>();
     } else if (k == "name") {
-      RULELAB_ASSIGN_OR_RETURN(r.name, Text(it.value(), "name"));
+      RULELAB_ASSIGN_OR_RETURN(r.name, GetString(it.value(), "name"));
       if (r.name.size() > 200) return Bad("name", "at most 200 characters");
     } else {
       return Bad(k, "unknown member '" + k + "'");
@@ -123,6 +120,21 @@ Result<SessionRequest> SessionRequestFromJson(const Json& j) {
   // The learner's seed follows the session's.
   r.learner.seed = r.seed;
   return r;
+}
+
+namespace {
+
+// A request body: empty means {}.
+Result<Json> BodyJson(std::string_view body) {
+  if (body.empty()) return Json::object();
+  return ParseText(body);
+}
+
+}  // namespace
+
+Result<SessionRequest> SessionRequestFromBody(std::string_view body) {
+  RULELAB_ASSIGN_OR_RETURN(Json j, BodyJson(body));
+  return SessionRequestFromJson(j);
 }
 
 Json ToJson(const WorldRequest& w) {
@@ -151,6 +163,109 @@ Json ToJson(const SessionRequest& r) {
   Json out = {{"world", ToJson(r.world)}, {"learner", learner}, {"seed", r.seed}};
   if (!r.name.empty()) out["name"] = r.name;
   return out;
+}
+
+Result<StepRequest> StepRequestFromJson(const Json& j, int max_count) {
+  RULELAB_RETURN_IF_ERROR(CheckObject(j, "", {"action", "count"}));
+  if (j.contains("action") && j.contains("count")) {
+    return Error::InvalidArgument("give either an action or a count", "action");
+  }
+  StepRequest r;
+  if (j.contains("action")) {
+    RULELAB_ASSIGN_OR_RETURN(r.action, GetString(j["action"], "action"));
+  } else if (j.contains("count")) {
+    // Any count outside the range gets the range (not GetInteger's "at most"): what clients see.
+    const Json& c = j["count"];
+    if (!c.is_number_integer()) return Bad("count", "expected an integer");
+    if (c.get<long long>() < 1 || c.get<long long>() > max_count) {
+      return Bad("count", "must be in [1, " + std::to_string(max_count) + "]");
+    }
+    r.count = c.get<int>();
+  }
+  return r;
+}
+
+Result<StepRequest> StepRequestFromBody(std::string_view body, int max_count) {
+  RULELAB_ASSIGN_OR_RETURN(Json j, BodyJson(body));
+  return StepRequestFromJson(j, max_count);
+}
+
+// ---- history ---------------------------------------------------------------------------------
+
+Json ToJson(const HistoryRecord& r) {
+  return {{"step", r.step},
+          {"action", r.action},
+          {"learn_ms", 1e3 * r.learn_seconds},
+          {"step_ms", 1e3 * r.step_seconds},
+          {"score", Number(r.score)},
+          {"experiences_seen", r.experiences_seen},
+          {"experiences_stored", r.experiences_stored},
+          {"rules", r.rules},
+          {"changed_rules", r.changed_rules},
+          {"state_changed", r.state_changed}};
+}
+
+std::string HistoryRecordText(const HistoryRecord& r) { return ToJson(r).dump(); }
+
+Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
+  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  try {
+    HistoryRecord r;
+    r.step = j.at("step").get<int64_t>();
+    r.action = j.at("action").get<std::string>();
+    r.learn_seconds = j.at("learn_ms").get<double>() / 1e3;
+    r.step_seconds = j.at("step_ms").get<double>() / 1e3;
+    r.score = j.at("score").is_null() ? -INFINITY : j.at("score").get<double>();
+    r.experiences_seen = j.at("experiences_seen").get<uint64_t>();
+    r.experiences_stored = j.at("experiences_stored").get<size_t>();
+    r.rules = j.at("rules").get<size_t>();
+    r.changed_rules = j.at("changed_rules").get<std::vector<int>>();
+    r.state_changed = j.at("state_changed").get<bool>();
+    return r;
+  } catch (const Json::exception& e) {
+    return Error::Internal(std::string("stored history record is malformed: ") + e.what());
+  }
+}
+
+void HistoryText::Append(std::string_view record_text) {
+  if (!records_.empty()) records_ += ',';
+  starts_.push_back(records_.size());
+  records_ += record_text;
+}
+
+std::string HistoryText::Body(size_t from) const {
+  static constexpr std::string_view kOpen = "{\"history\":[", kClose = "]}";
+  std::string body;
+  const std::string_view records =
+      from < starts_.size() ? std::string_view(records_).substr(starts_[from]) : std::string_view();
+  body.reserve(kOpen.size() + records.size() + kClose.size());
+  body += kOpen;
+  body += records;
+  body += kClose;
+  return body;
+}
+
+// ---- stored forms ----------------------------------------------------------------------------
+
+std::string SessionRequestText(const SessionRequest& r) { return ToJson(r).dump(); }
+
+std::string ExperienceText(const Vocabulary& v, const Experience& e) { return ToJson(v, e).dump(); }
+
+Result<Experience> ExperienceFromText(const Vocabulary& v, std::string_view text, const std::string& path) {
+  return ExperienceFromJson(v, Json::parse(text, nullptr, /*allow_exceptions=*/false), path);
+}
+
+std::string RngStateText(const Rng::State& s) { return Json{s[0], s[1], s[2], s[3]}.dump(); }
+
+Result<Rng::State> RngStateFromText(std::string_view text) {
+  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  Rng::State s{};
+  if (!j.is_array() || j.size() != 4) return Error::Internal("stored generator state is malformed");
+  for (size_t i = 0; i < 4; ++i) {
+    if (!j[i].is_number_unsigned()) return Error::Internal("stored generator state is malformed");
+    s[i] = j[i].get<uint64_t>();
+  }
+  return s;
 }
 
 }  // namespace rulelab::api

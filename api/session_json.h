@@ -1,5 +1,7 @@
-// JSON of session creation requests (POST /api/v1/sessions).
+// JSON of sessions (api/openapi.yaml): the requests that create and step a session, the
+// history record of a step, and the forms in which a session is stored (server/store.h).
 //
+// Session creation (POST /api/v1/sessions):
 //   {"world":{"kind":"desk","scenario":"thesis"},
 //    "learner":{"mode":"incremental","reduction":"exact", ...learner parameters...},
 //    "seed":1, "name":"my session"}
@@ -9,11 +11,22 @@
 //          {"kind":"rules","symbols":"<text>","rules":"<text>","state":"<text>"[,"noise":"flip"|"none"]}
 //   data   {"kind":"data","symbols":"<text>","experiences":"<SASAS text>"} or with
 //          "experiences":[experience JSON...]: no world; steps feed these experiences in order
+// A step (POST /api/v1/sessions/{id}/steps): {"action":"grab(61)"} for that action, {"count":N}
+// for N random ones (a job when N > 1), {} for one random step.
+//
+// Every FromJson is strict: unknown members, wrong types and bad values are errors naming the
+// member (field() is its JSON path). The *FromBody forms take a request body's text, where an
+// empty body means {}.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "api/json_mapping.h"
+#include "engine/core/rng.h"
 #include "engine/learn/learner.h"
 
 namespace rulelab::api {
@@ -38,10 +51,63 @@ struct SessionRequest {
 // The learner defaults of a session: incremental learning with exact reduction.
 learn::LearnerParameters DefaultSessionLearner();
 
-// Strict: unknown members, wrong types and bad values are errors naming the field.
+Result<WorldRequest> WorldRequestFromJson(const Json& j);  // errors name "world.<member>"
 Result<SessionRequest> SessionRequestFromJson(const Json& j);
+Result<SessionRequest> SessionRequestFromBody(std::string_view body);
 // The normalised request (defaults filled in); SessionRequestFromJson(ToJson(r)) == r.
 Json ToJson(const SessionRequest& r);
 Json ToJson(const WorldRequest& w);
+
+struct StepRequest {
+  std::optional<std::string> action;  // the action's text, e.g. "grab(61)"; none: random
+  int count = 1;                      // random steps; 1 when an action is given
+};
+// `max_count` is the server's limit of steps per request ("count" must be in [1, max_count]).
+Result<StepRequest> StepRequestFromJson(const Json& j, int max_count);
+Result<StepRequest> StepRequestFromBody(std::string_view body, int max_count);
+
+// One step as the history shows it.
+struct HistoryRecord {
+  int64_t step = 0;
+  std::string action;          // e.g. "grab(61)"
+  double learn_seconds = 0;
+  double step_seconds = 0;     // world and learning together
+  double score = 0;
+  uint64_t experiences_seen = 0;
+  size_t experiences_stored = 0;
+  size_t rules = 0;            // without the default rule
+  std::vector<int> changed_rules;  // indices (in the new rule set) of rules that are new
+  bool state_changed = false;
+};
+// {"step","action","learn_ms","step_ms","score","experiences_seen","experiences_stored",
+//  "rules","changed_rules","state_changed"}; a score of -inf is null.
+Json ToJson(const HistoryRecord& r);
+std::string HistoryRecordText(const HistoryRecord& r);
+// The stored form back; kInternal when it is malformed (the store is ours).
+Result<HistoryRecord> HistoryRecordFromText(std::string_view text);
+
+// A session's history as the body of GET .../history, {"history":[record...]}, kept as the
+// records' texts so that reading a long history costs a copy, not a serialisation.
+// Not thread-safe: the session guards it.
+class HistoryText {
+ public:
+  void Append(std::string_view record_text);
+  // The body with the records from index `from` on (none when `from` >= size()).
+  std::string Body(size_t from) const;
+  size_t size() const { return starts_.size(); }
+
+ private:
+  std::string records_;        // the records' texts, comma-separated
+  std::vector<size_t> starts_; // where each record's text starts in records_
+};
+
+// The stored forms of a session (server/store.h): its normalised creation request, each
+// step's experience and the random agent's generator state after it, and learner snapshots.
+// Reading them back fails with kInternal (or the error of the typed reader) when malformed.
+std::string SessionRequestText(const SessionRequest& r);
+std::string ExperienceText(const Vocabulary& v, const Experience& e);
+Result<Experience> ExperienceFromText(const Vocabulary& v, std::string_view text, const std::string& path);
+std::string RngStateText(const Rng::State& s);
+Result<Rng::State> RngStateFromText(std::string_view text);
 
 }  // namespace rulelab::api

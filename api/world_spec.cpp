@@ -1,8 +1,10 @@
 #include "api/world_spec.h"
 
 #include "api/scenario_json.h"
-#include "engine/world/desk/desk_world.h"
-#include "engine/world/rules_world.h"
+#include "engine/formats/prada_experiences.h"
+#include "engine/formats/prada_symbols.h"
+#include "engine/formats/prada_text.h"
+#include "engine/world/desk/builtins.h"
 
 namespace rulelab::api {
 
@@ -19,9 +21,40 @@ std::vector<std::string> SplitCommas(const std::string& s) {
   }
 }
 
+Result<WorldSpec> DataFromRequest(const WorldRequest& w) {
+  auto v = prada::ParseSymbols(w.symbols, "world.symbols");
+  if (!v.ok()) return Error::InvalidArgument(v.error().message(), "world.symbols");
+  DataSpec data;
+  data.vocabulary = std::make_shared<const Vocabulary>(std::move(v).value());
+  if (w.experiences_json.is_array()) {
+    RULELAB_ASSIGN_OR_RETURN(data.experiences,
+                             ExperiencesFromJson(*data.vocabulary, w.experiences_json, "world.experiences"));
+  } else {
+    auto f = prada::ParseExperiences(*data.vocabulary, w.experiences_text, "world.experiences");
+    if (!f.ok()) return Error::InvalidArgument(f.error().message(), "world.experiences");
+    data.experiences = std::move(f).value().experiences;
+  }
+  if (data.experiences.empty()) return Error::InvalidArgument("world.experiences: no experiences", "world.experiences");
+  return WorldSpec(std::move(data));
+}
+
+// A built-in rules world's files, read into texts: its directory's path must not show in
+// errors, so anything that cannot be read is an unknown world.
+Result<WorldSpec> BuiltinRulesWorld(const std::string& name, const std::string& data_dir) {
+  const std::string dir = data_dir + "/worlds/" + name + "/";
+  RulesWorldSpec r;
+  r.source = RulesWorldSpec::Source::kTexts;
+  for (auto [file, text] : {std::pair{"symbols.dat", &r.symbols}, {"rules.dat", &r.rules}, {"state.dat", &r.state}}) {
+    auto read = prada::ReadFile(dir + file);
+    if (!read.ok()) return Error::Semantic("unknown world '" + name + "'", "world.name");
+    *text = std::move(read).value();
+  }
+  return WorldSpec(std::move(r));
+}
+
 }  // namespace
 
-Result<WorldFactory> ParseWorldSpec(const std::string& spec) {
+Result<WorldSpec> ParseWorldSpec(const std::string& spec) {
   const size_t colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
@@ -34,26 +67,43 @@ Result<WorldFactory> ParseWorldSpec(const std::string& spec) {
     if (files.size() != 3) {
       return Error::InvalidArgument("world 'rules:' takes <symbols>,<rules>,<state> or a directory", "world");
     }
-    RULELAB_ASSIGN_OR_RETURN(RulesWorldDescription d, LoadRulesWorld(files[0], files[1], files[2]));
-    auto shared = std::make_shared<const RulesWorldDescription>(std::move(d));
-    return WorldFactory([shared]() -> Result<std::unique_ptr<World>> {
-      return std::unique_ptr<World>(std::make_unique<RulesWorld>(*shared));
-    });
+    RulesWorldSpec r;
+    r.symbols = files[0];
+    r.rules = files[1];
+    r.state = files[2];
+    return WorldSpec(std::move(r));
   }
   if (kind == "desk") {
     if (rest.empty()) return Error::InvalidArgument("world 'desk:' takes a scenario name or a .json file", "world");
     auto scenario = LoadScenario(rest);
     if (!scenario.ok()) return Error(scenario.error().code(), scenario.error().message(), "world");
-    auto shared = std::make_shared<const desk::ScenarioDescription>(std::move(scenario).value());
-    std::shared_ptr<const Vocabulary> vocabulary = DeskVocabulary();
-    // Fail now, not in every run, if the world cannot be made.
-    RULELAB_RETURN_IF_ERROR(desk::DeskWorld::Create(*shared, vocabulary));
-    return WorldFactory([shared, vocabulary]() -> Result<std::unique_ptr<World>> {
-      RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<desk::DeskWorld> world, desk::DeskWorld::Create(*shared, vocabulary));
-      return std::unique_ptr<World>(std::move(world));
-    });
+    return WorldSpec(DeskWorldSpec{std::move(scenario).value()});
   }
   return Error::InvalidArgument("unknown world kind '" + kind + "' (rules:..., desk:...)", "world");
+}
+
+Result<WorldSpec> WorldSpecFromRequest(const WorldRequest& w, const std::string& data_dir) {
+  if (w.kind == "desk") {
+    auto scenario = desk::FindBuiltinScenario(w.scenario);
+    if (!scenario) return Error::Semantic("unknown scenario '" + w.scenario + "'", "world.scenario");
+    return WorldSpec(DeskWorldSpec{*std::move(scenario)});
+  }
+  if (w.kind == "rules" && !w.name.empty()) {
+    // A built-in world keeps the flip noise whatever "noise" says. So it has always been, and
+    // sessions stored with "noise":"none" must replay as they ran: making "noise" apply here
+    // needs a new version of the stored request.
+    return BuiltinRulesWorld(w.name, data_dir);
+  }
+  if (w.kind == "rules") {
+    RulesWorldSpec r;
+    r.source = RulesWorldSpec::Source::kTexts;
+    r.symbols = w.symbols;
+    r.rules = w.rules;
+    r.state = w.state;
+    r.noise = *ParseNoiseModel(w.noise);  // checked when the request was read
+    return WorldSpec(std::move(r));
+  }
+  return DataFromRequest(w);
 }
 
 }  // namespace rulelab::api

@@ -9,6 +9,7 @@
 #include "api/scenario_json.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "engine/world/desk/builtins.h"
 #include "engine/world/desk/desk_world.h"
 
 namespace rulelab::cli {
@@ -73,7 +74,7 @@ void AddWorldCommand(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   cmd->callback([opt]() {
     const desk::ScenarioDescription scenario = OrExit(api::LoadScenario(opt->scenario));
-    std::unique_ptr<desk::DeskWorld> world = OrExit(desk::DeskWorld::Create(scenario, api::DeskVocabulary()));
+    std::unique_ptr<desk::DeskWorld> world = OrExit(desk::DeskWorld::Create(scenario, desk::DeskVocabulary()));
     std::error_code ec;
     std::filesystem::create_directories(opt->out, ec);
     if (ec) throw Exit{kExitFailure, "cannot create '" + opt->out + "': " + ec.message()};
@@ -102,7 +103,7 @@ void AddWorldCommand(CLI::App& app) {
         s.surprises[static_cast<size_t>(k)] += r.surprises[static_cast<size_t>(k)];
     }
     WriteTextFile(opt->out + "/experiences.dat", prada::WriteExperiences(world->vocabulary(), experiences));
-    WriteTextFile(opt->out + "/symbols.dat", std::string(api::DeskSymbolsText()));
+    WriteTextFile(opt->out + "/symbols.dat", std::string(desk::DeskSymbolsText()));
     char hash[32];
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world->configuration().Hash()));
     if (opt->json) {

@@ -9,9 +9,10 @@
 #include <thread>
 
 #include "api/experiment_json.h"
+#include "api/world_spec.h"
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "api/world_spec.h"
+#include "engine/world/world_factory.h"
 
 namespace rulelab::cli {
 
@@ -68,7 +69,7 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->callback([opt]() {
     opt->spec.settings = SplitSettings(opt->settings);
     OrExit(ValidateSpec(opt->spec));
-    const WorldFactory factory = OrExit(api::ParseWorldSpec(opt->world));
+    const WorldFactory factory = OrExit(MakeWorldFactory(OrExit(api::ParseWorldSpec(opt->world))));
     std::error_code ec;
     std::filesystem::create_directories(opt->out, ec);
     if (ec) throw Exit{kExitFailure, "cannot create '" + opt->out + "': " + ec.message()};

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/experiment/experiment.h"
+#include "engine/world/world_factory.h"
 #include "render/renderer.h"
 
 namespace rulelab::cli {
@@ -30,7 +31,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "the PNG file to write")->required();
   cmd->add_flag("--labels", opt->labels, "print the objects' label anchors as JSON");
   cmd->callback([opt]() {
-    const WorldFactory factory = OrExit(api::ParseWorldSpec("desk:" + opt->scenario));
+    const WorldFactory factory = OrExit(MakeWorldFactory(OrExit(api::ParseWorldSpec("desk:" + opt->scenario))));
     std::unique_ptr<World> world = OrExit(factory(), kExitFailure);
     Rng agent(RunSeed(opt->seed, 0)), physics(RunSeed(opt->seed, 1));
     for (int t = 0; t < opt->steps; ++t) OrExit(world->Step(world->RandomAction(agent), physics), kExitFailure);

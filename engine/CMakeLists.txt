@@ -34,3 +34,8 @@ target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVA
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world/desk/CMakeLists.txt)
   add_subdirectory(world/desk)
 endif()
+
+# The one function that makes worlds of every kind from their description
+# (world/world_factory.h): above both the rules world and the desk world, so it links both.
+add_library(rulelab_worlds world/world_factory.cpp)
+target_link_libraries(rulelab_worlds PUBLIC rulelab_desk rulelab_engine)

@@ -1,11 +1,22 @@
-# server/: the HTTP service (routes, sessions, jobs, events, metrics, SQLite persistence).
+# server/: the HTTP service (routes, sessions, jobs, experiments, pictures, events, metrics,
+# SQLite persistence).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)
 add_library(rulelab_server
   app.cpp
+  routes.cpp
+  http.cpp
+  service_handlers.cpp
+  session_handlers.cpp
+  picture_handlers.cpp
+  experiment_handlers.cpp
+  session_registry.cpp
+  session.cpp
+  jobs.cpp
+  experiments.cpp
+  pictures.cpp
   events.cpp
   metrics.cpp
-  session.cpp
   static_files.cpp
   store.cpp
 )

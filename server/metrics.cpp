@@ -49,19 +49,18 @@ std::string Metrics::Exposition(size_t sessions, size_t experiments_running, siz
                   static_cast<unsigned long long>(h.count));
     out += buf;
   }
-  std::snprintf(buf, sizeof buf,
-                "# HELP rulelab_sessions Sessions held by the server.\n# TYPE rulelab_sessions gauge\nrulelab_sessions %zu\n"
-                "# HELP rulelab_steps_total Steps taken by all sessions.\n# TYPE rulelab_steps_total counter\n"
-                "rulelab_steps_total %llu\n"
-                "# HELP rulelab_learn_seconds_total Time spent learning.\n# TYPE rulelab_learn_seconds_total counter\n"
-                "rulelab_learn_seconds_total %.9g\n"
-                "# HELP rulelab_experiments_running Experiments in progress.\n# TYPE rulelab_experiments_running gauge\n"
-                "rulelab_experiments_running %zu\n"
-                "# HELP rulelab_event_subscribers Open event streams.\n# TYPE rulelab_event_subscribers gauge\n"
-                "rulelab_event_subscribers %zu\n",
-                sessions, static_cast<unsigned long long>(steps_), learn_seconds_, experiments_running,
-                event_subscribers);
-  out += buf;
+  // One line of text at a time: the gauges together are longer than `buf`.
+  auto gauge = [&out, &buf](const char* name, const char* type, const char* help, const char* format, auto value) {
+    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " ";
+    std::snprintf(buf, sizeof buf, format, value);
+    out += buf;
+    out += "\n";
+  };
+  gauge("rulelab_sessions", "gauge", "Sessions held by the server.", "%zu", sessions);
+  gauge("rulelab_steps_total", "counter", "Steps taken by all sessions.", "%llu", static_cast<unsigned long long>(steps_));
+  gauge("rulelab_learn_seconds_total", "counter", "Time spent learning.", "%.9g", learn_seconds_);
+  gauge("rulelab_experiments_running", "gauge", "Experiments in progress.", "%zu", experiments_running);
+  gauge("rulelab_event_subscribers", "gauge", "Open event streams.", "%zu", event_subscribers);
   return out;
 }
 

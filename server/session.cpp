@@ -7,8 +7,7 @@
 #include "api/world_spec.h"
 #include "engine/experiment/experiment.h"
 #include "engine/formats/prada_experiences.h"
-#include "engine/formats/prada_symbols.h"
-#include "engine/world/rules_world.h"
+#include "engine/world/world_factory.h"
 
 namespace rulelab::server {
 
@@ -16,21 +15,6 @@ namespace {
 
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-api::Json RngJson(const Rng& rng) {
-  const auto& s = rng.state();
-  return {s[0], s[1], s[2], s[3]};
-}
-
-Result<Rng::State> RngFromJson(const api::Json& j) {
-  Rng::State s{};
-  if (!j.is_array() || j.size() != 4) return Error::Internal("stored generator state is malformed");
-  for (size_t i = 0; i < 4; ++i) {
-    if (!j[i].is_number_unsigned()) return Error::Internal("stored generator state is malformed");
-    s[i] = j[i].get<uint64_t>();
-  }
-  return s;
 }
 
 // Whether rule `r` is structurally in `old` (same action, context and outcome changes).
@@ -46,38 +30,6 @@ bool StructurallyIn(const Rule& r, const RuleSet& old) {
 
 }  // namespace
 
-api::Json ToJson(const HistoryRecord& r) {
-  return {{"step", r.step},
-          {"action", r.action},
-          {"learn_ms", 1e3 * r.learn_seconds},
-          {"step_ms", 1e3 * r.step_seconds},
-          {"score", api::Number(r.score)},
-          {"experiences_seen", r.experiences_seen},
-          {"experiences_stored", r.experiences_stored},
-          {"rules", r.rules},
-          {"changed_rules", r.changed_rules},
-          {"state_changed", r.state_changed}};
-}
-
-Result<HistoryRecord> HistoryRecordFromJson(const api::Json& j) {
-  try {
-    HistoryRecord r;
-    r.step = j.at("step").get<int64_t>();
-    r.action = j.at("action").get<std::string>();
-    r.learn_seconds = j.at("learn_ms").get<double>() / 1e3;
-    r.step_seconds = j.at("step_ms").get<double>() / 1e3;
-    r.score = j.at("score").is_null() ? -INFINITY : j.at("score").get<double>();
-    r.experiences_seen = j.at("experiences_seen").get<uint64_t>();
-    r.experiences_stored = j.at("experiences_stored").get<size_t>();
-    r.rules = j.at("rules").get<size_t>();
-    r.changed_rules = j.at("changed_rules").get<std::vector<int>>();
-    r.state_changed = j.at("state_changed").get<bool>();
-    return r;
-  } catch (const api::Json::exception& e) {
-    return Error::Internal(std::string("stored history record is malformed: ") + e.what());
-  }
-}
-
 Result<std::unique_ptr<Session>> Session::Create(std::string id, const api::SessionRequest& request, double created,
                                                  const SessionEnvironment& env) {
   std::unique_ptr<Session> s(new Session());
@@ -87,35 +39,13 @@ Result<std::unique_ptr<Session>> Session::Create(std::string id, const api::Sess
   s->env_ = env;
   s->agent_rng_.Seed(RunSeed(request.seed, 0));
   s->world_rng_.Seed(RunSeed(request.seed, 1));
-  const api::WorldRequest& w = request.world;
-  if (w.kind == "desk" || (w.kind == "rules" && !w.name.empty())) {
-    const std::string spec = w.kind == "desk" ? "desk:" + w.scenario : "rules:" + env.data_dir + "/worlds/" + w.name;
-    auto factory = api::ParseWorldSpec(spec);
-    if (!factory.ok()) {
-      const bool desk = w.kind == "desk";
-      return Error::Semantic((desk ? "unknown scenario '" + w.scenario : "unknown world '" + w.name) + "'",
-                             desk ? "world.scenario" : "world.name");
-    }
-    RULELAB_ASSIGN_OR_RETURN(s->world_, factory.value()());
-  } else if (w.kind == "rules") {
-    auto d = ParseRulesWorld(w.symbols, w.rules, w.state, "world");
-    if (!d.ok()) return Error::InvalidArgument(d.error().message(), "world");
-    d.value().noise = *ParseNoiseModel(w.noise);
-    s->world_ = std::make_unique<RulesWorld>(std::move(d).value());
+  RULELAB_ASSIGN_OR_RETURN(WorldSpec spec, api::WorldSpecFromRequest(request.world, env.data_dir));
+  if (auto* data = std::get_if<DataSpec>(&spec)) {
+    s->vocabulary_ = std::move(data->vocabulary);
+    s->data_ = std::move(data->experiences);
   } else {
-    auto v = prada::ParseSymbols(w.symbols, "world.symbols");
-    if (!v.ok()) return Error::InvalidArgument(v.error().message(), "world.symbols");
-    s->vocabulary_ = std::make_shared<const Vocabulary>(std::move(v).value());
-    if (w.experiences_json.is_array()) {
-      auto e = api::ExperiencesFromJson(*s->vocabulary_, w.experiences_json, "world.experiences");
-      if (!e.ok()) return e.error();
-      s->data_ = std::move(e).value();
-    } else {
-      auto f = prada::ParseExperiences(*s->vocabulary_, w.experiences_text, "world.experiences");
-      if (!f.ok()) return Error::InvalidArgument(f.error().message(), "world.experiences");
-      s->data_ = std::move(f).value().experiences;
-    }
-    if (s->data_.empty()) return Error::InvalidArgument("world.experiences: no experiences", "world.experiences");
+    RULELAB_ASSIGN_OR_RETURN(WorldFactory factory, MakeWorldFactory(spec));
+    RULELAB_ASSIGN_OR_RETURN(s->world_, factory());
   }
   if (s->world_) {
     if (s->world_->state().objects().size() > env.limits.max_objects) {
@@ -186,21 +116,19 @@ Status Session::Persist(const HistoryRecord& r, const std::string& record_json, 
   StoredStep s;
   s.step = r.step;
   s.action = r.action;
-  s.experience = api::ToJson(*vocabulary_, e).dump();
+  s.experience = api::ExperienceText(*vocabulary_, e);
   s.record = record_json;
-  s.agent_rng = RngJson(agent_rng_).dump();
+  s.agent_rng = api::RngStateText(agent_rng_.state());
   std::optional<std::string> snapshot;
   if (env_.limits.snapshot_interval > 0 && r.step % env_.limits.snapshot_interval == 0) {
-    snapshot = api::SaveLearner(*vocabulary_, learner_->Save()).dump();
+    snapshot = api::SavedLearnerText(*vocabulary_, learner_->Save());
   }
   return env_.store->AppendStep(id_, s, snapshot);
 }
 
 void Session::AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json) {
   history_.push_back(r);
-  if (!history_json_.empty()) history_json_ += ',';
-  history_json_starts_.push_back(history_json_.size());
-  history_json_ += record_json;
+  history_text_.Append(record_json);
 }
 
 void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e) {
@@ -232,7 +160,7 @@ Result<HistoryRecord> Session::Step(const std::optional<GroundAtom>& action) {
   }
   const double world_seconds = Seconds(t0);
   HistoryRecord r = Learn(e, ToString(*vocabulary_, e.action), world_seconds);
-  const std::string record_json = ToJson(r).dump();
+  const std::string record_json = api::HistoryRecordText(r);
   if (Status s = Persist(r, record_json, e); !s.ok()) {
     failed_ = true;
     return s.error();
@@ -245,14 +173,13 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
                         const std::optional<std::pair<int64_t, std::string>>& snapshot) {
   int64_t snapshot_step = 0;
   if (snapshot) {
-    auto saved = api::LoadSavedLearner(api::Json::parse(snapshot->second, nullptr, false));
+    auto saved = api::LoadSavedLearnerText(snapshot->second);
     if (!saved.ok()) return saved.error().WithContext("session " + id_ + ": learner snapshot");
     RULELAB_ASSIGN_OR_RETURN(learner_, learn::Learner::Restore(*vocabulary_, saved.value().state));
     snapshot_step = snapshot->first;
   }
   for (const StoredStep& s : steps) {
-    const api::Json ej = api::Json::parse(s.experience, nullptr, false);
-    auto stored = api::ExperienceFromJson(*vocabulary_, ej, "experience");
+    auto stored = api::ExperienceFromText(*vocabulary_, s.experience, "experience");
     if (!stored.ok()) return stored.error().WithContext("session " + id_ + ", step " + std::to_string(s.step));
     Experience e = std::move(stored).value();
     if (world_) {
@@ -266,11 +193,11 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
       ++data_next_;
     }
     if (s.step > snapshot_step) (void)learner_->Update(e);
-    RULELAB_ASSIGN_OR_RETURN(HistoryRecord r, HistoryRecordFromJson(api::Json::parse(s.record, nullptr, false)));
-    RULELAB_ASSIGN_OR_RETURN(Rng::State rng, RngFromJson(api::Json::parse(s.agent_rng, nullptr, false)));
+    RULELAB_ASSIGN_OR_RETURN(HistoryRecord r, api::HistoryRecordFromText(s.record));
+    RULELAB_ASSIGN_OR_RETURN(Rng::State rng, api::RngStateFromText(s.agent_rng));
     agent_rng_.SetState(rng);
     std::lock_guard<std::mutex> lock(mu_);
-    AppendHistoryLocked(r, ToJson(r).dump());
+    AppendHistoryLocked(r, api::HistoryRecordText(r));
     experiences_.push_back(e);
   }
   std::lock_guard<std::mutex> lock(mu_);
@@ -298,16 +225,9 @@ std::optional<HistoryRecord> Session::LastStep() const {
   return history_.back();
 }
 
-std::string Session::HistoryJson(int64_t since) const {
+std::string Session::HistoryBody(int64_t since) const {
   std::lock_guard<std::mutex> lock(mu_);
-  const size_t from = static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size())));
-  if (from == history_.size()) return "[]";
-  std::string text;
-  text.reserve(history_json_.size() - history_json_starts_[from] + 2);
-  text += '[';
-  text.append(history_json_, history_json_starts_[from]);
-  text += ']';
-  return text;
+  return history_text_.Body(static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size()))));
 }
 
 size_t Session::NumExperiences() const {

@@ -23,35 +23,13 @@
 #include "api/session_json.h"
 #include "engine/learn/learner.h"
 #include "engine/world/world.h"
+#include "server/options.h"
 #include "server/store.h"
 
 namespace rulelab::server {
 
-struct ServerLimits {
-  size_t max_sessions = 200;
-  size_t max_objects = 64;              // objects in a session's world
-  int max_steps_per_request = 10000;
-  int max_image_width = 1920, max_image_height = 1080;
-  size_t max_body_bytes = 8u << 20;     // 8 MiB
-  size_t max_experiments = 100;
-  int snapshot_interval = 25;           // steps between stored learner snapshots
-};
-
-// One step as the history shows it.
-struct HistoryRecord {
-  int64_t step = 0;
-  std::string action;          // e.g. "grab(61)"
-  double learn_seconds = 0;
-  double step_seconds = 0;     // world and learning together
-  double score = 0;
-  uint64_t experiences_seen = 0;
-  size_t experiences_stored = 0;
-  size_t rules = 0;            // without the default rule
-  std::vector<int> changed_rules;  // indices (in the new rule set) of rules that are new
-  bool state_changed = false;
-};
-api::Json ToJson(const HistoryRecord& r);
-Result<HistoryRecord> HistoryRecordFromJson(const api::Json& j);
+// One step as the history shows it (its JSON is api/'s).
+using api::HistoryRecord;
 
 struct SessionEnvironment {
   Store* store = nullptr;
@@ -93,9 +71,9 @@ class Session {
   // The records of the steps after `since` (all of them for 0): steps are numbered from 1 and
   // record i is step i + 1, so a client that polls with the last step it has gets only news.
   std::vector<HistoryRecord> History(int64_t since = 0) const;
-  // The same as the JSON array text `[{...},...]`; each record is serialised once, when its
-  // step is published, so reading a long history under load costs a copy, not a rebuild.
-  std::string HistoryJson(int64_t since = 0) const;
+  // The same as the body of GET .../history (api::HistoryText); each record is serialised
+  // once, when its step is published, so reading a long history under load costs a copy.
+  std::string HistoryBody(int64_t since = 0) const;
   std::optional<HistoryRecord> LastStep() const;  // none before the first step
   size_t NumExperiences() const;
   std::vector<Experience> Experiences(size_t offset, size_t limit) const;
@@ -140,8 +118,7 @@ class Session {
   // Published, guarded by mu_.
   mutable std::mutex mu_;
   std::vector<HistoryRecord> history_;
-  std::string history_json_;  // the records' JSON texts, comma-separated
-  std::vector<size_t> history_json_starts_;  // where each record's text starts in history_json_
+  api::HistoryText history_text_;
   std::vector<Experience> experiences_;
   State state_;
   RuleSet rules_;

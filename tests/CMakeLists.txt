@@ -26,6 +26,9 @@ gtest_discover_tests(rulelab_engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(rulelab_api_tests
   api/json_mapping_test.cpp
+  api/scenario_json_test.cpp
+  api/requests_test.cpp
+  api/world_spec_test.cpp
 )
 target_include_directories(rulelab_api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rulelab_api_tests PRIVATE rulelab_api rulelab_engine GTest::gtest_main)

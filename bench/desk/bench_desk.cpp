@@ -7,14 +7,14 @@
 #include <algorithm>
 #include <chrono>
 
-#include "api/scenario_json.h"
+#include "engine/world/desk/builtins.h"
 #include "engine/world/desk/desk_world.h"
 #include "engine/world/desk/physics.h"
 
 namespace rulelab::desk {
 namespace {
 
-ScenarioDescription Thesis() { return api::LoadScenario("thesis").value(); }
+ScenarioDescription Thesis() { return *FindBuiltinScenario("thesis"); }
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -24,7 +24,7 @@ double Median(std::vector<double> v) {
 
 // One random action per iteration, in episodes of 100 (as in the experiments).
 void BM_ThesisRandomAction(benchmark::State& state) {
-  auto world = DeskWorld::Create(Thesis(), api::DeskVocabulary()).value();
+  auto world = DeskWorld::Create(Thesis(), DeskVocabulary()).value();
   Rng rng(1);
   std::vector<double> all, performed;
   int t = 0;
@@ -50,7 +50,7 @@ void BM_Thesis100StepRun(benchmark::State& state) {
   const ScenarioDescription d = Thesis();
   uint64_t seed = 1;
   for (auto _ : state) {
-    auto world = DeskWorld::Create(d, api::DeskVocabulary()).value();
+    auto world = DeskWorld::Create(d, DeskVocabulary()).value();
     Rng rng(seed++);
     for (int t = 0; t < 100; ++t) benchmark::DoNotOptimize(world->Step(world->RandomAction(rng), rng));
   }
@@ -78,7 +78,7 @@ BENCHMARK(BM_PhysicsStep)->Unit(benchmark::kMicrosecond);
 void BM_Perceive(benchmark::State& state) {
   const ScenarioDescription d = Thesis();
   const DeskConfiguration c = InitialConfiguration(d);
-  const DeskSymbols symbols = DeskSymbols::Resolve(*api::DeskVocabulary()).value();
+  const DeskSymbols symbols = DeskSymbols::Resolve(*DeskVocabulary()).value();
   for (auto _ : state) benchmark::DoNotOptimize(Perceive(symbols, d, c));
 }
 BENCHMARK(BM_Perceive)->Unit(benchmark::kMicrosecond);

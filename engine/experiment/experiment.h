@@ -15,9 +15,6 @@
 
 namespace rulelab {
 
-// Makes a fresh world for a run (worlds are stateful; each run starts from the initial state).
-using WorldFactory = std::function<Result<std::unique_ptr<World>>()>;
-
 struct ExperimentSpec {
   std::vector<std::string> settings = learn::AllSettingNames();
   int runs = 50;

@@ -6,6 +6,7 @@
 // seed, and its randomness comes from the generator passed to each call.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,5 +41,10 @@ class World {
   // replay; empty for worlds without geometry.
   virtual std::vector<Scene> ReplayFrames() const { return {}; }
 };
+
+// Makes a fresh world (worlds are stateful; each run of an experiment starts from the initial
+// state). World factories are made from a typed description by MakeWorldFactory
+// (world_factory.h).
+using WorldFactory = std::function<Result<std::unique_ptr<World>>()>;
 
 }  // namespace rulelab

@@ -6,3 +6,10 @@ add_test(NAME server.api
 set_tests_properties(server.api PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 900)
+
+# The server's own parts, without HTTP traffic: the route table and the error-to-status mapping.
+add_executable(rulelab_server_tests routes_test.cpp)
+target_include_directories(rulelab_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(rulelab_server_tests PRIVATE rulelab_server GTest::gtest_main)
+target_compile_definitions(rulelab_server_tests PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(rulelab_server_tests DISCOVERY_TIMEOUT 60)

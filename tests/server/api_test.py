@@ -76,6 +76,7 @@ class ContractTest(ServerTest):
     def test_metrics_count_requests_steps_and_sessions(self):
         sid = self.create()
         self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+        self.server.request("GET", "/api/v1/openapi.yaml")
         status, headers, content = self.server.request("GET", "/metrics")
         self.assertEqual(status, 200)
         text = content.decode()
@@ -84,6 +85,10 @@ class ContractTest(ServerTest):
         self.assertRegex(text, r"rulelab_steps_total [1-9]")
         self.assertRegex(text, r"rulelab_sessions [1-9]")
         self.assertIn("rulelab_learn_seconds_total", text)
+        # Every route is counted under its template with the status it answered, and the
+        # exposition is whole, down to its last gauge.
+        self.assertRegex(text, r'rulelab_http_requests_total\{route="/api/v1/openapi.yaml",method="GET",status="200"\} [1-9]')
+        self.assertRegex(text, r"rulelab_event_subscribers [0-9]+\n$")
 
 
 class SessionTest(ServerTest):

@@ -1,14 +1,16 @@
 # The Bullet desk world (issue 5): perception, actions, determinism (in one process and across
-# processes, through the built `rulelab world`), scenario JSON, and the variety of surprises.
+# processes, through the built `rulelab world`), the built-ins, the variety of surprises, and the
+# world factory (engine/world/world_factory.h), which makes desk worlds too.
 add_executable(rulelab_desk_tests
   perception_test.cpp
   desk_world_test.cpp
   determinism_test.cpp
-  scenario_json_test.cpp
+  builtins_test.cpp
   surprises_test.cpp
+  ../world_factory_test.cpp
 )
 target_include_directories(rulelab_desk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(rulelab_desk_tests PRIVATE rulelab_desk rulelab_api GTest::gtest_main)
+target_link_libraries(rulelab_desk_tests PRIVATE rulelab_worlds rulelab_desk GTest::gtest_main)
 target_compile_definitions(rulelab_desk_tests PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       RULELAB_CLI="$<TARGET_FILE:rulelab>")
 # The cross-process test runs the command-line program.

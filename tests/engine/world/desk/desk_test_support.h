@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "api/scenario_json.h"
+#include "engine/world/desk/builtins.h"
 #include "engine/world/desk/desk_world.h"
 #include "test_support.h"
 
@@ -40,22 +40,23 @@ inline Placement Held(double x, double y) { return {Placement::Kind::kHand, x, y
 
 // REQUIRES: the description is valid (the test fails otherwise).
 inline std::unique_ptr<DeskWorld> MustCreate(const ScenarioDescription& d) {
-  auto w = DeskWorld::Create(d, api::DeskVocabulary());
+  auto w = DeskWorld::Create(d, desk::DeskVocabulary());
   EXPECT_TRUE(w.ok()) << w.error().message();
   return w.ok() ? std::move(w).value() : nullptr;
 }
 
+// A built-in scenario (builtins.h).
 inline ScenarioDescription MustLoad(const std::string& name) {
-  auto d = api::LoadScenario(name);
-  EXPECT_TRUE(d.ok()) << d.error().message();
-  return d.ok() ? std::move(d).value() : ScenarioDescription{};
+  auto d = FindBuiltinScenario(name);
+  EXPECT_TRUE(d.has_value()) << "no built-in scenario " << name;
+  return d ? *std::move(d) : ScenarioDescription{};
 }
 
-inline GroundAtom Act(const std::string& name, ObjectId x) { return Atom(*api::DeskVocabulary(), name, {x}); }
+inline GroundAtom Act(const std::string& name, ObjectId x) { return Atom(*desk::DeskVocabulary(), name, {x}); }
 
 // The state in libPRADA's syntax, primitives only, with extra objects.
 inline State Expected(const std::string& line) {
-  return rulelab::testing::MustParseState(*api::DeskVocabulary(), line);
+  return rulelab::testing::MustParseState(*desk::DeskVocabulary(), line);
 }
 
 }  // namespace rulelab::desk::testing

@@ -16,7 +16,7 @@ using namespace testing;
 
 class DeskWorldTest : public ::testing::Test {
  protected:
-  const Vocabulary& v() const { return *api::DeskVocabulary(); }
+  const Vocabulary& v() const { return *desk::DeskVocabulary(); }
   bool Holds(const DeskWorld& w, const std::string& name, std::initializer_list<ObjectId> args) const {
     return w.state().Holds(Atom(v(), name, args));
   }

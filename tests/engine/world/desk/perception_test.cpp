@@ -16,7 +16,7 @@ using namespace testing;
 
 class PerceptionTest : public ::testing::Test {
  protected:
-  const Vocabulary& v() const { return *api::DeskVocabulary(); }
+  const Vocabulary& v() const { return *desk::DeskVocabulary(); }
   // The perceived state of the description's initial configuration.
   State Initial(const ScenarioDescription& d) { return MustCreate(d)->state(); }
   bool Derived(const State& s, const std::string& name, std::initializer_list<ObjectId> args) {
@@ -147,7 +147,7 @@ TEST_F(PerceptionTest, ObjectsThatDoNotTouchAreNotOn) {
 }
 
 TEST(DeskSymbolsTest, TheVocabularyMustHaveTheDeskSymbols) {
-  ASSERT_OK(DeskSymbols::Resolve(*api::DeskVocabulary()));
+  ASSERT_OK(DeskSymbols::Resolve(*desk::DeskVocabulary()));
   // libPRADA's desktop symbols have no boxes (nor open and close).
   ASSERT_OK_AND_ASSIGN(Vocabulary desktop, prada::ReadSymbols(rulelab::testing::DataPath("desktop/symbols.dat")));
   const auto r = DeskSymbols::Resolve(desktop);

@@ -3,9 +3,9 @@
 // docs/desk_world.md comes from the same run through `rulelab world --surprises`.
 #include <gtest/gtest.h>
 
-#include "api/world_spec.h"
 #include "desk_test_support.h"
 #include "engine/experiment/experiment.h"
+#include "engine/world/world_factory.h"
 
 namespace rulelab::desk {
 namespace {
@@ -36,7 +36,7 @@ TEST(DeskSurprisesTest, EveryKindHappensAndNoneDominates) {
 }
 
 TEST(DeskSurprisesTest, TheSixSettingExperimentRunsOnTheDeskWorld) {
-  ASSERT_OK_AND_ASSIGN(WorldFactory factory, api::ParseWorldSpec("desk:thesis"));
+  ASSERT_OK_AND_ASSIGN(WorldFactory factory, MakeWorldFactory(DeskWorldSpec{MustLoad("thesis")}));
   ExperimentSpec spec;
   spec.runs = 2;
   spec.steps = 20;

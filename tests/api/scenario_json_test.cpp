@@ -1,11 +1,12 @@
-// Scenario JSON (api/scenario_json.h): the built-ins, round trips, strict errors with JSON
-// paths, the embedded symbols, and `desk:` world specs.
+// Scenario JSON (api/scenario_json.h): the files of the built-ins, round trips, strict errors
+// with JSON paths, and loading by name or file.
 #include "api/scenario_json.h"
 
 #include <gtest/gtest.h>
 
-#include "api/world_spec.h"
-#include "desk_test_support.h"
+#include "engine/formats/prada_text.h"
+#include "engine/world/desk/builtins.h"
+#include "test_support.h"
 
 namespace rulelab::api {
 namespace {
@@ -37,43 +38,32 @@ void ExpectError(const Json& j, const std::string& field, const std::string& fra
   EXPECT_EQ(r.error().code(), ErrorCode::kInvalidArgument);
 }
 
-TEST(ScenarioJsonTest, TheBuiltInsAreTheFilesInData) {
-  EXPECT_EQ(BuiltinScenarioNames(), (std::vector<std::string>{"thesis", "tower", "balls"}));
-  for (const std::string& name : BuiltinScenarioNames()) {
-    ASSERT_OK_AND_ASSIGN(ScenarioDescription builtin, LoadScenario(name));
-    ASSERT_OK_AND_ASSIGN(ScenarioDescription file, LoadScenario(kSource + "/data/scenarios/" + name + ".json"));
-    EXPECT_EQ(builtin, file) << name;
-    EXPECT_EQ(builtin.name, name);
+// The built-ins are C++ (engine/world/desk/builtins.cpp) and data/scenarios/ holds them as JSON:
+// each file must be exactly api/'s JSON of its built-in, and read back as it, so that the two
+// cannot drift apart.
+TEST(ScenarioJsonTest, TheFilesInDataAreTheBuiltIns) {
+  for (const std::string& name : desk::BuiltinScenarioNames()) {
+    SCOPED_TRACE(name);
+    const ScenarioDescription builtin = *desk::FindBuiltinScenario(name);
+    const std::string path = kSource + "/data/scenarios/" + name + ".json";
+    ASSERT_OK_AND_ASSIGN(std::string text, prada::ReadFile(path));
+    EXPECT_EQ(Json::parse(text), ScenarioToJson(builtin));
+    ASSERT_OK_AND_ASSIGN(ScenarioDescription file, LoadScenario(path));
+    EXPECT_EQ(file, builtin);
+    ASSERT_OK_AND_ASSIGN(ScenarioDescription by_name, LoadScenario(name));
+    EXPECT_EQ(by_name, builtin);
   }
-}
-
-TEST(ScenarioJsonTest, TheThesisScenarioIsTheThesissWorld) {
-  // Four blocks and three boxes; the boxes and three blocks on the table, one block in a box.
-  ASSERT_OK_AND_ASSIGN(ScenarioDescription d, LoadScenario("thesis"));
-  int blocks = 0, boxes = 0, on_table = 0, in_box = 0;
-  for (const auto& o : d.objects) {
-    blocks += o.kind == ObjectKind::kBlock;
-    boxes += o.kind == ObjectKind::kBox;
-    on_table += o.placement.kind == Placement::Kind::kTable;
-    in_box += o.placement.kind == Placement::Kind::kIn;
-  }
-  EXPECT_EQ(blocks, 4);
-  EXPECT_EQ(boxes, 3);
-  EXPECT_EQ(on_table, 6);
-  EXPECT_EQ(in_box, 1);
-  EXPECT_EQ(d.table.id, 60);
 }
 
 TEST(ScenarioJsonTest, RoundTrips) {
   std::vector<ScenarioDescription> scenarios;
-  for (const std::string& name : BuiltinScenarioNames()) {
-    ASSERT_OK_AND_ASSIGN(ScenarioDescription d, LoadScenario(name));
-    scenarios.push_back(d);
-  }
+  for (const std::string& name : desk::BuiltinScenarioNames()) scenarios.push_back(*desk::FindBuiltinScenario(name));
   ASSERT_OK_AND_ASSIGN(ScenarioDescription small, ScenarioFromJson(Valid()));
   scenarios.push_back(small);
-  ScenarioDescription held = desk::testing::EmptyScenario();
-  desk::testing::Add(held, 61, ObjectKind::kBall, 2, desk::testing::Held(0.05, -0.1));
+  ScenarioDescription held;
+  held.name = "test";
+  held.objects.push_back({61, ObjectKind::kBall, 2, {Placement::Kind::kHand, 0.05, -0.1, 0}, true});
+  held.noise = {0, 0};
   held.notes = "a ball in the hand";
   held.settle_limit = 1.25;
   scenarios.push_back(held);
@@ -153,37 +143,6 @@ TEST(ScenarioJsonTest, ErrorsNameTheJsonPath) {
   EXPECT_EQ(unknown.error().code(), ErrorCode::kNotFound);
   EXPECT_NE(unknown.error().message().find("thesis, tower, balls"), std::string::npos);
   EXPECT_EQ(LoadScenario("/no/such/scenario.json").error().code(), ErrorCode::kIo);
-}
-
-TEST(ScenarioJsonTest, TheSymbolsAreTheThesissTwentyAndFourActions) {
-  ASSERT_OK_AND_ASSIGN(Vocabulary file, prada::ReadSymbols(kSource + "/data/worlds/desk/symbols.dat"));
-  EXPECT_EQ(file, *DeskVocabulary());
-  std::vector<std::string> actions, state;
-  for (const Symbol& s : file.symbols()) (s.is_action() ? actions : state).push_back(s.name);
-  EXPECT_EQ(actions, (std::vector<std::string>{"grab", "puton", "open", "close"}));
-  EXPECT_EQ(state, (std::vector<std::string>{"table",    "block",      "ball",      "box",     "on",
-                                             "contains", "closed",     "inhand",    "upright", "out",
-                                             "size",     "clear",      "inhandNil", "above",   "aboveNotable",
-                                             "height",   "sum_height", "onBox",     "filled",  "inClosedBox"}));
-  // The same definitions as the test suite's copy of the thesis's symbols.
-  const Vocabulary reference = rulelab::testing::DeskVocabulary();
-  for (const Symbol& s : file.symbols()) {
-    const auto id = reference.Find(s.name);
-    ASSERT_TRUE(id.has_value()) << s.name;
-    EXPECT_EQ(prada::WriteDefinition(file, s), prada::WriteDefinition(reference, reference.at(*id))) << s.name;
-  }
-}
-
-TEST(ScenarioJsonTest, DeskWorldSpecs) {
-  ASSERT_OK_AND_ASSIGN(WorldFactory thesis, ParseWorldSpec("desk:thesis"));
-  ASSERT_OK_AND_ASSIGN(std::unique_ptr<World> world, thesis());
-  auto direct = desk::testing::MustCreate(desk::testing::MustLoad("thesis"));
-  EXPECT_EQ(world->state(), direct->state());
-  ASSERT_OK(ParseWorldSpec("desk:" + kSource + "/data/scenarios/tower.json"));
-  const auto unknown = ParseWorldSpec("desk:castle");
-  ASSERT_FALSE(unknown.ok());
-  EXPECT_EQ(unknown.error().field(), "world");
-  EXPECT_FALSE(ParseWorldSpec("desk:").ok());
 }
 
 }  // namespace

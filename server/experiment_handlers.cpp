@@ -1,0 +1,81 @@
+// Handlers of jobs and experiments.
+#include "server/handlers.h"
+#include "server/http.h"
+
+namespace rulelab::server {
+
+namespace {
+
+std::shared_ptr<Job> JobOr404(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto job = s.jobs.Find(req.matches[1]);
+  if (!job) SendError(res, 404, "not_found", "no job '" + std::string(req.matches[1]) + "'");
+  return job;
+}
+
+std::shared_ptr<Experiment> ExperimentOr404(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto e = s.experiments.Find(req.matches[1]);
+  if (!e) SendError(res, 404, "not_found", "no experiment '" + std::string(req.matches[1]) + "'");
+  return e;
+}
+
+}  // namespace
+
+void GetJob(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (auto job = JobOr404(s, req, res)) SendJson(res, 200, api::JobBody(job->Status()));
+}
+
+void DeleteJob(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto job = JobOr404(s, req, res);
+  if (!job) return;
+  job->Cancel();
+  SendJson(res, 202, api::JobBody(job->Status()));
+}
+
+void CreateExperiment(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto request = api::ExperimentRequestFromBody(req.body);
+  if (!request.ok()) return SendError(res, request.error());
+  auto e = s.experiments.Prepare(request.value());
+  if (!e.ok()) return SendError(res, e.error());
+  if (!s.experiments.Start(e.value())) {
+    return SendError(res, 409, "too_many_experiments", "the server holds its limit of experiments; delete one first");
+  }
+  res.set_header("Location", "/api/v1/experiments/" + e.value()->id());
+  SendJson(res, 202, api::ExperimentBody(e.value()->Status(), false));
+}
+
+void ListExperiments(Services& s, const httplib::Request&, httplib::Response& res) {
+  std::vector<api::ExperimentStatus> all;
+  for (const auto& e : s.experiments.All()) all.push_back(e->Status());
+  SendJson(res, 200, api::ExperimentListBody(all));
+}
+
+void GetExperiment(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto e = ExperimentOr404(s, req, res);
+  if (!e) return;
+  auto format = FormatParam(req, {"json", "csv"});
+  if (!format.ok()) return SendError(res, format.error());
+  const api::ExperimentStatus status = e->Status();
+  if (format.value() == "json") return SendJson(res, 200, api::ExperimentBody(status, true));
+  if (status.status != "done") {
+    return SendError(res, 409, "not_done", "the experiment has no results (" + status.status + ")");
+  }
+  res.set_content(e->csv(), "text/csv");
+}
+
+void DeleteExperiment(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto e = ExperimentOr404(s, req, res);
+  if (!e) return;
+  auto deleted = s.experiments.CancelOrDelete(e);
+  if (!deleted.ok()) return SendError(res, deleted.error());
+  if (!deleted.value()) return SendJson(res, 202, api::ExperimentBody(e->Status(), false));  // cancelling
+  res.status = 204;
+}
+
+void ExperimentEvents(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto e = ExperimentOr404(s, req, res);
+  if (!e) return;
+  StreamEvents(res, s.events, s.stopping, "experiment:" + e->id(),
+               "retry: 2000\nevent: hello\ndata: " + api::ExperimentText(e->Status(), false) + "\n\n");
+}
+
+}  // namespace rulelab::server

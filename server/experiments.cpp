@@ -1,0 +1,171 @@
+#include "server/experiments.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "api/world_spec.h"
+#include "engine/world/world_factory.h"
+
+namespace rulelab::server {
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+api::ExperimentStatus Experiment::Status() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return {id_, created_, status_, progress_.runs_done.load(), spec_.runs, request_, error_, summary_};
+}
+
+bool Experiment::running() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return status_ == "running";
+}
+
+std::string Experiment::csv() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return csv_;
+}
+
+Result<std::shared_ptr<Experiment>> Experiments::Prepare(const api::ExperimentRequest& request) const {
+  auto e = std::make_shared<Experiment>();
+  e->spec_ = api::ToExperimentSpec(request);
+  RULELAB_RETURN_IF_ERROR(ValidateSpec(e->spec_));
+  if (request.world.kind == "data") {
+    return Error::InvalidArgument("an experiment needs a world to act in (desk or rules), not data", "world.kind");
+  }
+  RULELAB_ASSIGN_OR_RETURN(WorldSpec world, api::WorldSpecFromRequest(request.world, data_dir_));
+  RULELAB_ASSIGN_OR_RETURN(e->world_, MakeWorldFactory(world));
+  e->spec_.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  e->request_ = api::ExperimentRequestText(request);
+  e->created_ = Now();
+  return e;
+}
+
+bool Experiments::Start(const std::shared_ptr<Experiment>& e) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (experiments_.size() >= limits_.max_experiments) return false;
+    e->id_ = "e" + std::to_string(next_++);
+    experiments_[e->id_] = e;
+  }
+  Persist(*e);
+  pool_.Submit([this, e] { Run(e); });
+  return true;
+}
+
+void Experiments::Run(const std::shared_ptr<Experiment>& e) {
+  const std::string topic = "experiment:" + e->id_;
+  e->progress_.on_run = [this, e, topic](int done) {
+    events_.Publish(topic, "progress", api::ExperimentProgressEvent(done, e->spec_.runs));
+  };
+  auto result = RunExperiment(e->spec_, e->world_, &e->progress_);
+  if (result.ok() && result.value().cancelled && e->interrupted_) return;  // it runs again at the next start
+  {
+    std::lock_guard<std::mutex> lock(e->mu_);
+    if (!result.ok()) {
+      e->status_ = "failed";
+      e->error_ = result.error().message();
+    } else {
+      e->status_ = result.value().cancelled ? "cancelled" : "done";
+      if (!result.value().cancelled) {
+        e->summary_ = api::SummaryText(result.value());
+        e->csv_ = StepsCsv(result.value());
+      }
+    }
+  }
+  Persist(*e);
+  events_.Publish(topic, "done", api::ExperimentText(e->Status(), false));
+}
+
+void Experiments::Persist(const Experiment& e) {
+  StoredExperiment s;
+  {
+    std::lock_guard<std::mutex> lock(e.mu_);
+    s = {e.id_, e.request_, e.status_, e.summary_, e.csv_, e.error_, e.created_};
+  }
+  (void)store_.SaveExperiment(s);
+}
+
+Status Experiments::Restore() {
+  RULELAB_ASSIGN_OR_RETURN(auto stored, store_.Experiments());
+  std::vector<std::shared_ptr<Experiment>> to_resume;
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const StoredExperiment& se : stored) {
+    next_ = std::max<uint64_t>(next_, std::strtoull(se.id.c_str() + 1, nullptr, 10) + 1);
+    std::shared_ptr<Experiment> e;
+    if (se.status == "running") {
+      // The server stopped (or was killed) while it ran: run it again from its request.
+      auto request = api::ExperimentRequestFromBody(se.spec);
+      auto resumed = request.ok() ? Prepare(request.value()) : Result<std::shared_ptr<Experiment>>(request.error());
+      if (resumed.ok()) {
+        e = std::move(resumed).value();
+        to_resume.push_back(e);
+      } else {
+        e = std::make_shared<Experiment>();
+        e->request_ = se.spec;
+        e->spec_.runs = api::StoredRuns(se.spec);
+        e->status_ = "failed";
+        e->error_ = "cannot be resumed after a restart: " + resumed.error().message();
+      }
+    } else {
+      e = std::make_shared<Experiment>();
+      e->request_ = se.spec;
+      e->spec_.runs = api::StoredRuns(se.spec);
+      e->status_ = se.status;
+      e->summary_ = se.summary;
+      e->csv_ = se.csv;
+      e->error_ = se.error;
+      if (!se.summary.empty()) e->progress_.runs_done = api::StoredRunsDone(se.summary);
+    }
+    e->id_ = se.id;
+    e->created_ = se.created;
+    experiments_[se.id] = e;
+  }
+  for (const auto& e : to_resume) pool_.Submit([this, e] { Run(e); });
+  return Status::Ok();
+}
+
+std::shared_ptr<Experiment> Experiments::Find(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = experiments_.find(id);
+  return it == experiments_.end() ? nullptr : it->second;
+}
+
+std::vector<std::shared_ptr<Experiment>> Experiments::All() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  std::vector<std::shared_ptr<Experiment>> all;
+  for (const auto& [id, e] : experiments_) all.push_back(e);
+  return all;
+}
+
+Result<bool> Experiments::CancelOrDelete(const std::shared_ptr<Experiment>& e) {
+  if (e->running()) {
+    e->progress_.cancel = true;
+    return false;
+  }
+  RULELAB_RETURN_IF_ERROR(store_.DeleteExperiment(e->id_));
+  std::lock_guard<std::mutex> lock(mu_);
+  experiments_.erase(e->id_);
+  return true;
+}
+
+size_t Experiments::Running() const {
+  size_t running = 0;
+  for (const auto& e : All()) running += e->running();
+  return running;
+}
+
+void Experiments::Stop() {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto& [id, e] : experiments_) {
+    if (!e->progress_.cancel.exchange(true)) e->interrupted_ = true;  // not cancelled by a client
+  }
+}
+
+}  // namespace rulelab::server

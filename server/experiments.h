@@ -1,0 +1,92 @@
+// The experiments a server holds: their life cycle (running → done | cancelled | failed), their
+// persistence, and their restore when the server starts. An experiment runs on its own pool,
+// one at a time, and publishes "progress" after each run and "done" at the end to its event
+// stream ("experiment:<id>").
+//
+// An experiment the server stops under (or that was running when it was killed) stays
+// "running" in the store and runs again from its stored request at the next start: its runs
+// are seeded from the request alone, so the results are those it would have had.
+//
+// Thread-safe.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "api/experiment_json.h"
+#include "engine/experiment/experiment.h"
+#include "server/events.h"
+#include "server/options.h"
+#include "server/store.h"
+#include "server/worker_pool.h"
+
+namespace rulelab::server {
+
+class Experiment {
+ public:
+  const std::string& id() const { return id_; }
+  api::ExperimentStatus Status() const;  // a copy of where it is, with its results when done
+  bool running() const;
+  std::string csv() const;  // steps.csv; REQUIRES: done
+
+ private:
+  friend class Experiments;
+  std::string id_;
+  std::string request_;  // the normalised request, JSON text
+  ExperimentSpec spec_;
+  WorldFactory world_;
+  double created_ = 0;
+  ExperimentProgress progress_;
+  // Set when the server stops under a running experiment: it is then left "running" in the
+  // store, and the next start runs it again.
+  std::atomic<bool> interrupted_{false};
+  mutable std::mutex mu_;  // guards the fields below
+  std::string status_ = "running";
+  std::string summary_;    // when done (api::SummaryText)
+  std::string csv_;        // when done
+  std::string error_;
+};
+
+class Experiments {
+ public:
+  // The store, the pool and the hub must outlive this.
+  Experiments(Store& store, WorkerPool& pool, EventHub& events, const ServerLimits& limits, std::string data_dir)
+      : store_(store), pool_(pool), events_(events), limits_(limits), data_dir_(std::move(data_dir)) {}
+
+  // Reads every stored experiment and runs those left running again.
+  Status Restore();
+
+  // An experiment ready to start, or what is wrong with the request: the spec (ValidateSpec),
+  // then the world (WorldSpecFromRequest and MakeWorldFactory; uploaded data is no world).
+  Result<std::shared_ptr<Experiment>> Prepare(const api::ExperimentRequest& request) const;
+  // Numbers ("e<n>"), persists and starts a prepared experiment; false, doing nothing, when the
+  // server holds its limit of experiments.
+  bool Start(const std::shared_ptr<Experiment>& e);
+  std::shared_ptr<Experiment> Find(const std::string& id) const;
+  std::vector<std::shared_ptr<Experiment>> All() const;  // in id order
+  // A running experiment is cancelled: it stops after the run in progress and stays listed as
+  // "cancelled". Any other is deleted (from the store too); true then.
+  Result<bool> CancelOrDelete(const std::shared_ptr<Experiment>& e);
+  size_t Running() const;
+  // Stops every running experiment, marking those no client cancelled as interrupted.
+  void Stop();
+
+ private:
+  void Run(const std::shared_ptr<Experiment>& e);
+  void Persist(const Experiment& e);
+
+  Store& store_;
+  WorkerPool& pool_;
+  EventHub& events_;
+  const ServerLimits limits_;
+  const std::string data_dir_;
+  mutable std::mutex mu_;  // guards the two below
+  std::map<std::string, std::shared_ptr<Experiment>> experiments_;
+  uint64_t next_ = 1;
+};
+
+}  // namespace rulelab::server

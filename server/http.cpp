@@ -1,0 +1,94 @@
+#include "server/http.h"
+
+#include "api/server_json.h"
+
+namespace rulelab::server {
+
+int HttpStatus(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kInvalidArgument:
+    case ErrorCode::kParseError: return 400;
+    case ErrorCode::kSemantic:
+    case ErrorCode::kUnsupported: return 422;
+    case ErrorCode::kNotFound: return 404;
+    case ErrorCode::kIo:
+    case ErrorCode::kInternal: return 500;
+  }
+  return 500;
+}
+
+void SendJson(httplib::Response& res, int status, std::string body) {
+  res.status = status;
+  res.body = std::move(body);
+  res.set_header("Content-Type", "application/json");
+}
+
+void SendError(httplib::Response& res, const Error& e) {
+  const int status = HttpStatus(e.code());
+  if (status == 500) return SendError(res, 500, "internal_error", "the server could not complete the request");
+  SendJson(res, status, api::ErrorBody(e));
+}
+
+void SendError(httplib::Response& res, int status, const std::string& code, const std::string& message,
+               const std::string& field) {
+  SendJson(res, status, api::ErrorBody(code, message, field));
+}
+
+std::string Param(const httplib::Request& req, const std::string& name, const std::string& def) {
+  return req.has_param(name.c_str()) ? req.get_param_value(name.c_str()) : def;
+}
+
+Result<long long> IntParam(const httplib::Request& req, const std::string& name, long long def, long long lo,
+                           long long hi) {
+  if (!req.has_param(name.c_str())) return def;
+  const std::string v = req.get_param_value(name.c_str());
+  long long x = 0;
+  size_t used = 0;
+  try {
+    x = std::stoll(v, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size()) return Error::InvalidArgument(name + ": expected an integer", name);
+  if (x < lo || x > hi) {
+    return Error::InvalidArgument(name + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", name);
+  }
+  return x;
+}
+
+Result<std::string> FormatParam(const httplib::Request& req, std::initializer_list<const char*> allowed) {
+  const std::string f = Param(req, "format", *allowed.begin());
+  for (const char* a : allowed) {
+    if (f == a) return f;
+  }
+  std::string list;
+  for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+  return Error::InvalidArgument("format: must be one of " + list, "format");
+}
+
+void StreamEvents(httplib::Response& res, EventHub& events, const std::atomic<bool>& stopping,
+                  const std::string& topic, std::string initial) {
+  auto sub = events.Subscribe(topic);
+  res.set_header("Cache-Control", "no-cache");
+  res.set_header("X-Accel-Buffering", "no");
+  res.set_chunked_content_provider(
+      "text/event-stream",
+      [sub, &stopping, initial = std::move(initial)](size_t, httplib::DataSink& sink) mutable {
+        if (!initial.empty()) {
+          if (!sink.write(initial.data(), initial.size())) return false;
+          initial.clear();
+        }
+        std::string text;
+        const bool open = sub->Wait(15000, &text);
+        if (text.empty()) text = ": keep-alive\n\n";  // also detects closed connections
+        if (!sink.write(text.data(), text.size())) return false;
+        if (!open || stopping) {
+          sink.done();
+          return false;
+        }
+        return true;
+      },
+      [&events, sub, topic](bool) { events.Unsubscribe(topic, sub); });
+}
+
+}  // namespace rulelab::server

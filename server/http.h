@@ -1,0 +1,43 @@
+// What every handler shares on the HTTP side: answering with a JSON body or an error, reading
+// query parameters, and streaming Server-Sent Events. The mapping of an ErrorCode to an HTTP
+// status is here and nowhere else (HttpStatus).
+#pragma once
+
+#include <httplib.h>
+
+#include <atomic>
+#include <initializer_list>
+#include <string>
+
+#include "engine/core/result.h"
+#include "server/events.h"
+
+namespace rulelab::server {
+
+// invalid argument, parse error → 400; semantic, unsupported → 422; not found → 404; I/O and
+// internal errors → 500.
+int HttpStatus(ErrorCode code);
+
+// A JSON body (api/ writes it), moved into the response: long bodies are not copied again.
+void SendJson(httplib::Response& res, int status, std::string body);
+// The error body for `e` with HttpStatus(e.code()). Errors never show paths or stack traces:
+// a 500 gets a generic message.
+void SendError(httplib::Response& res, const Error& e);
+// An error the engine's codes do not name (409 "busy", 401 "unauthorized", ...).
+void SendError(httplib::Response& res, int status, const std::string& code, const std::string& message,
+               const std::string& field = "");
+
+// A query parameter's text, or `def` when it is absent.
+std::string Param(const httplib::Request& req, const std::string& name, const std::string& def);
+// A query parameter as an integer in [lo, hi], or `def` when it is absent.
+Result<long long> IntParam(const httplib::Request& req, const std::string& name, long long def, long long lo,
+                           long long hi);
+// ?format=, one of `allowed` (the first is the default).
+Result<std::string> FormatParam(const httplib::Request& req, std::initializer_list<const char*> allowed);
+
+// Answers with the event stream of `topic`, opened by `initial` (SSE text). The stream ends when
+// the client goes, the hub closes or `stopping` is set; a comment every 15 s keeps it alive.
+void StreamEvents(httplib::Response& res, EventHub& events, const std::atomic<bool>& stopping,
+                  const std::string& topic, std::string initial);
+
+}  // namespace rulelab::server

@@ -1,0 +1,36 @@
+// How a server is set up: where it listens and keeps its data, and its limits.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace rulelab::server {
+
+struct ServerLimits {
+  size_t max_sessions = 200;
+  size_t max_objects = 64;              // objects in a session's world
+  int max_steps_per_request = 10000;
+  int max_image_width = 1920, max_image_height = 1080;
+  size_t max_body_bytes = 8u << 20;     // 8 MiB
+  size_t max_experiments = 100;
+  int snapshot_interval = 25;           // steps between stored learner snapshots
+};
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";  // loopback unless asked otherwise
+  int port = 8080;                 // 0: any free port
+  std::string db = "rulelab.db";
+  std::string web_dir = "web";
+  std::string data_dir = "data";   // worlds/ and scenarios/
+  std::string openapi_path = "api/openapi.yaml";
+  std::string token;               // when set, mutating requests need "Authorization: Bearer <token>"
+  size_t http_threads = 64;        // each open event stream holds one
+  size_t step_threads = 0;         // 0: one per core
+  // The scheduling class of the threads that step, learn and run experiments: "idle"
+  // (SCHED_IDLE: only cores nothing else in the process's autogroup wants; requests preempt
+  // them at once), "low" (nice 19) or "normal" (the HTTP threads' own priority).
+  std::string learn_priority = "idle";
+  ServerLimits limits;
+};
+
+}  // namespace rulelab::server

@@ -1,0 +1,160 @@
+// Handlers of sessions: create, list, read, delete, step, and the reads of a session.
+#include <cstdio>
+
+#include "api/server_json.h"
+#include "engine/formats/prada_experiences.h"
+#include "engine/formats/prada_rules.h"
+#include "engine/logic/facts.h"
+#include "server/handlers.h"
+#include "server/http.h"
+
+namespace rulelab::server {
+
+namespace {
+
+// The history as CSV (a spreadsheet's view of it; text the server writes, no JSON).
+std::string HistoryCsv(const std::vector<HistoryRecord>& history) {
+  std::string csv = "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules\n";
+  char buf[256];
+  for (const auto& r : history) {
+    std::snprintf(buf, sizeof buf, "%lld,%s,%.6f,%.6f,%.17g,%llu,%zu,%zu\n", static_cast<long long>(r.step),
+                  r.action.c_str(), 1e3 * r.learn_seconds, 1e3 * r.step_seconds, r.score,
+                  static_cast<unsigned long long>(r.experiences_seen), r.experiences_stored, r.rules);
+    csv += buf;
+  }
+  return csv;
+}
+
+}  // namespace
+
+std::shared_ptr<Session> SessionOr404(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = s.sessions.Find(req.matches[1]);
+  if (!session) SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  return session;
+}
+
+void CreateSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto request = api::SessionRequestFromBody(req.body);
+  if (!request.ok()) return SendError(res, request.error());
+  auto session = s.sessions.Create(request.value());
+  if (!session.ok()) return SendError(res, session.error());
+  res.set_header("Location", "/api/v1/sessions/" + session.value()->id());
+  SendJson(res, 201, api::SessionBody(Summary(*session.value())));
+}
+
+void ListSessions(Services& s, const httplib::Request&, httplib::Response& res) {
+  std::vector<api::SessionSummary> all;
+  for (const auto& session : s.sessions.All()) all.push_back(Summary(*session));
+  SendJson(res, 200, api::SessionListBody(all));
+}
+
+void GetSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (auto session = SessionOr404(s, req, res)) SendJson(res, 200, api::SessionBody(Summary(*session)));
+}
+
+void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is stepping; cancel its job first");
+  if (Status st = s.sessions.Delete(session); !st.ok()) {
+    session->EndStep();
+    return SendError(res, st.error());
+  }
+  s.events.Publish("session:" + session->id(), "deleted", api::SessionDeletedEvent(session->id()));
+  res.status = 204;
+}
+
+void PostSteps(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto request = api::StepRequestFromBody(req.body, s.options.limits.max_steps_per_request);
+  if (!request.ok()) return SendError(res, request.error());
+  std::optional<GroundAtom> action;
+  if (request.value().action) {
+    auto a = session->ParseAction(*request.value().action);
+    if (!a.ok()) return SendError(res, a.error());
+    action = a.value();
+  }
+  const int count = request.value().count;
+  if (auto left = session->StepsLeft(); left && static_cast<size_t>(count) > *left) {
+    return SendError(res, Error::Semantic("count: only " + std::to_string(*left) +
+                                              " uploaded experiences are left to learn", "count"));
+  }
+  if (session->failed()) return SendError(res, 409, "failed", "the session could not be saved earlier and is read-only");
+  if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is already stepping");
+  if (count == 1) {
+    auto r = s.jobs.StepNow(session, action);
+    if (!r.ok()) return SendError(res, r.error());
+    return SendJson(res, 200, api::StepBody(r.value()));
+  }
+  auto job = s.jobs.Start(session, count);
+  res.set_header("Location", "/api/v1/jobs/" + job->id());
+  SendJson(res, 202, api::JobBody(job->Status()));
+}
+
+void GetState(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto format = FormatParam(req, {"json", "prada"});
+  if (!format.ok()) return SendError(res, format.error());
+  const Vocabulary& v = session->vocabulary();
+  const State state = session->CurrentState();
+  if (format.value() == "prada") return res.set_content(ToString(v, state) + "\n", "text/plain");
+  const auto facts = Facts::Derive(v, state);
+  SendJson(res, 200, api::StateBody(session->steps(), v, state, facts.ok() ? &facts.value() : nullptr));
+}
+
+void GetRules(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto format = FormatParam(req, {"json", "prada", "text"});
+  if (!format.ok()) return SendError(res, format.error());
+  const Vocabulary& v = session->vocabulary();
+  const Session::PublishedRules published = session->RulesWithStep();
+  if (format.value() == "prada") return res.set_content(prada::WriteRules(v, published.rules), "text/plain");
+  if (format.value() == "text") return res.set_content(FormatRuleSet(v, published.rules), "text/plain");
+  SendJson(res, 200, api::RulesBody(published.step, v, published.rules, published.changed));
+}
+
+void GetHistory(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto format = FormatParam(req, {"json", "csv"});
+  if (!format.ok()) return SendError(res, format.error());
+  auto since = IntParam(req, "since", 0, 0, 1LL << 40);
+  if (!since.ok()) return SendError(res, since.error());
+  if (format.value() == "csv") return res.set_content(HistoryCsv(session->History(since.value())), "text/csv");
+  SendJson(res, 200, session->HistoryBody(since.value()));
+}
+
+void GetExperiences(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto format = FormatParam(req, {"json", "prada"});
+  if (!format.ok()) return SendError(res, format.error());
+  auto offset = IntParam(req, "offset", 0, 0, 1LL << 40);
+  if (!offset.ok()) return SendError(res, offset.error());
+  auto limit = IntParam(req, "limit", 100, 1, 10000);
+  if (!limit.ok()) return SendError(res, limit.error());
+  const Vocabulary& v = session->vocabulary();
+  const auto page = session->Experiences(static_cast<size_t>(offset.value()), static_cast<size_t>(limit.value()));
+  if (format.value() == "prada") return res.set_content(prada::WriteExperiences(v, page), "text/plain");
+  SendJson(res, 200, api::ExperiencesBody(session->NumExperiences(), offset.value(), limit.value(), v, page));
+}
+
+void GetActions(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (auto session = SessionOr404(s, req, res)) {
+    SendJson(res, 200, api::ActionsBody(session->vocabulary(), session->Actions()));
+  }
+}
+
+void SessionEvents(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  // The stream opens with where the session is, so a client that reconnects can catch up.
+  const std::string hello = api::SessionHelloEvent(session->id(), session->steps());
+  StreamEvents(res, s.events, s.stopping, "session:" + session->id(),
+               "retry: 2000\nevent: hello\ndata: " + hello + "\n\n");
+}
+
+}  // namespace rulelab::server

@@ -1,0 +1,182 @@
+// The typed requests of api/ (session creation, steps, experiment creation): strict FromJson
+// that names the unknown or bad member, and round trips of the normalised forms; and the
+// forms the server stores and answers with (history records, generator states, experiments).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "api/experiment_json.h"
+#include "api/server_json.h"
+#include "api/session_json.h"
+#include "test_support.h"
+
+namespace rulelab::api {
+namespace {
+
+void ExpectField(const Error& e, const std::string& field, const std::string& fragment) {
+  EXPECT_EQ(e.field(), field) << e.message();
+  EXPECT_NE(e.message().find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << e.message();
+  EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument) << e.message();
+}
+
+template <class T>
+void ExpectRejected(const Result<T>& r, const std::string& field, const std::string& fragment) {
+  ASSERT_FALSE(r.ok()) << "expected an error at " << field;
+  ExpectField(r.error(), field, fragment);
+}
+
+TEST(SessionRequestTest, UnknownMembersAreRejectedWithTheirName) {
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"colour":"red"})")), "colour", "unknown member 'colour'");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"world":{"kind":"desk","size":3}})")), "world.size",
+                 "unknown member");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"world":{"kind":"rules","name":"slippery","scenario":"x"}})")),
+                 "world.scenario", "unknown member");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"learner":{"speed":9}})")), "learner.speed",
+                 "unknown member 'speed'");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"learner":{"seed":9}})")), "learner.seed", "top level");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"world":{"kind":"moon"}})")), "world.kind", "moon");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"seed":-1})")), "seed", "non-negative");
+  ExpectRejected(SessionRequestFromBody("{"), "", "body: not valid JSON");
+  ExpectRejected(SessionRequestFromBody("[]"), "", "body: expected a JSON object");
+}
+
+TEST(SessionRequestTest, TheEmptyBodyIsTheDefaultsAndRequestsRoundTrip) {
+  ASSERT_OK_AND_ASSIGN(SessionRequest defaults, SessionRequestFromBody(""));
+  EXPECT_EQ(ToJson(defaults), Json::parse(R"({"world":{"kind":"desk","scenario":"thesis"},"seed":1,
+      "learner":{"mode":"incremental","reduction":"exact","weighted":true,"alpha":0.5,"p_min":1e-10,
+                 "p_min_default":1e-11,"max_steps":10000}})"));
+  for (const char* text : {
+           R"({})",
+           R"({"world":{"kind":"desk","scenario":"tower"},"seed":7,"name":"t","learner":{"mode":"batch","alpha":0.25}})",
+           R"({"world":{"kind":"rules","name":"slippery","noise":"none"}})",
+           R"({"world":{"kind":"rules","symbols":"s","rules":"r","state":"x"}})",
+           R"({"world":{"kind":"data","symbols":"s","experiences":"e"}})",
+           R"({"world":{"kind":"data","symbols":"s","experiences":[{"pre":{}}]}})",
+       }) {
+    SCOPED_TRACE(text);
+    ASSERT_OK_AND_ASSIGN(SessionRequest r, SessionRequestFromJson(Json::parse(text)));
+    ASSERT_OK_AND_ASSIGN(SessionRequest again, SessionRequestFromBody(SessionRequestText(r)));
+    EXPECT_EQ(ToJson(again), ToJson(r));
+    EXPECT_EQ(again.learner.seed, r.seed);  // the session's seed seeds its learner
+  }
+}
+
+TEST(StepRequestTest, ActionOrCountStrictly) {
+  ASSERT_OK_AND_ASSIGN(StepRequest one, StepRequestFromBody("", 100));
+  EXPECT_FALSE(one.action.has_value());
+  EXPECT_EQ(one.count, 1);
+  ASSERT_OK_AND_ASSIGN(StepRequest named, StepRequestFromBody(R"j({"action":"grab(61)"})j", 100));
+  EXPECT_EQ(named.action, "grab(61)");
+  EXPECT_EQ(named.count, 1);
+  ASSERT_OK_AND_ASSIGN(StepRequest many, StepRequestFromBody(R"({"count":100})", 100));
+  EXPECT_EQ(many.count, 100);
+  ExpectRejected(StepRequestFromBody(R"({"steps":3})", 100), "steps", "unknown member 'steps'");
+  ExpectRejected(StepRequestFromBody(R"j({"count":2,"action":"grab(61)"})j", 100), "action", "either");
+  ExpectRejected(StepRequestFromBody(R"({"count":101})", 100), "count", "must be in [1, 100]");
+  ExpectRejected(StepRequestFromBody(R"({"count":18446744073709551615})", 100), "count", "must be in [1, 100]");
+  ExpectRejected(StepRequestFromBody(R"({"count":0})", 100), "count", "must be in [1, 100]");
+  ExpectRejected(StepRequestFromBody(R"({"count":1.5})", 100), "count", "expected an integer");
+  ExpectRejected(StepRequestFromBody(R"({"count":99999999999999999999})", 100), "count", "");
+  ExpectRejected(StepRequestFromBody(R"({"action":5})", 100), "action", "expected a string");
+  ExpectRejected(StepRequestFromBody("[1]", 100), "", "body: expected an object");
+  ExpectRejected(StepRequestFromBody("{\"count\":", 100), "", "body: not valid JSON");
+}
+
+TEST(ExperimentRequestTest, StrictMembersAndANormalisedRoundTrip) {
+  ExpectRejected(ExperimentRequestFromBody(R"({"trials":3})"), "trials", "unknown member 'trials'");
+  ExpectRejected(ExperimentRequestFromBody(R"({"runs":0})"), "runs", "[1, 200]");
+  ExpectRejected(ExperimentRequestFromBody(R"({"steps":1001})"), "steps", "[1, 1000]");
+  ExpectRejected(ExperimentRequestFromBody(R"({"seed":-1})"), "seed", "non-negative");
+  ExpectRejected(ExperimentRequestFromBody(R"({"settings":[1]})"), "settings", "strings");
+  ExpectRejected(ExperimentRequestFromBody(R"({"settings":"some"})"), "settings", "\"all\"");
+  ExpectRejected(ExperimentRequestFromBody(R"({"learner":{"seed":2}})"), "learner.seed", "experiment's seed");
+  ExpectRejected(ExperimentRequestFromBody(R"({"learner":{"x":2}})"), "learner.x", "unknown member");
+  ExpectRejected(ExperimentRequestFromBody(R"({"world":{"kind":"desk","x":2}})"), "world.x", "unknown member");
+  ExpectRejected(ExperimentRequestFromBody("[]"), "", "body: expected an object");
+
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest r, ExperimentRequestFromBody(R"({"world":{"kind":"rules","name":"slippery"},
+      "settings":["batch","incremental+exact"],"runs":16,"steps":100,"seed":5,"learner":{"alpha":0.7}})"));
+  const Json normalised = ToJson(r);
+  EXPECT_EQ(normalised, Json::parse(R"({"world":{"kind":"rules","name":"slippery","noise":"flip"},
+      "settings":["batch","incremental+exact"],"runs":16,"steps":100,"seed":5,
+      "learner":{"alpha":0.7,"max_steps":10000,"p_min":1e-10,"p_min_default":1e-11,"weighted":true}})"));
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest again, ExperimentRequestFromBody(ExperimentRequestText(r)));
+  EXPECT_EQ(ToJson(again), normalised);
+  const ExperimentSpec spec = ToExperimentSpec(again);
+  EXPECT_EQ((std::vector<std::string>{"batch", "incremental+exact"}), spec.settings);
+  EXPECT_EQ(spec.runs, 16);
+  EXPECT_EQ(spec.steps, 100);
+  EXPECT_EQ(spec.seed, 5u);
+  EXPECT_EQ(spec.learner.score.alpha, 0.7);
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest all, ExperimentRequestFromBody(R"({"settings":"all"})"));
+  EXPECT_EQ(all.settings, learn::AllSettingNames());
+}
+
+TEST(StoredFormsTest, HistoryRecordsAndGeneratorStatesRoundTrip) {
+  HistoryRecord r;
+  r.step = 12;
+  r.action = "grab(61)";
+  r.learn_seconds = 0.0125;
+  r.step_seconds = 0.0625;
+  r.score = -INFINITY;  // a zero likelihood: null in JSON
+  r.experiences_seen = 12;
+  r.experiences_stored = 9;
+  r.rules = 3;
+  r.changed_rules = {0, 2};
+  r.state_changed = true;
+  const std::string text = HistoryRecordText(r);
+  EXPECT_NE(text.find("\"score\":null"), std::string::npos) << text;
+  ASSERT_OK_AND_ASSIGN(HistoryRecord back, HistoryRecordFromText(text));
+  EXPECT_EQ(HistoryRecordText(back), text);
+  EXPECT_EQ(back.score, -INFINITY);
+  EXPECT_EQ(back.changed_rules, r.changed_rules);
+  EXPECT_EQ(HistoryRecordFromText("{\"step\":1}").error().code(), ErrorCode::kInternal);
+
+  const Rng::State s = {1, 0xffffffffffffffffull, 3, 1ull << 63};
+  ASSERT_OK_AND_ASSIGN(Rng::State s2, RngStateFromText(RngStateText(s)));
+  EXPECT_EQ(s2, s);
+  EXPECT_FALSE(RngStateFromText("[1,2,3]").ok());
+  EXPECT_FALSE(RngStateFromText("[1,2,3,-4]").ok());
+}
+
+TEST(StoredFormsTest, TheHistoryBodyIsTheRecordsFromAStep) {
+  HistoryText h;
+  EXPECT_EQ(h.Body(0), R"({"history":[]})");
+  h.Append(R"({"step":1})");
+  h.Append(R"({"step":2})");
+  h.Append(R"({"step":3})");
+  EXPECT_EQ(h.Body(0), R"({"history":[{"step":1},{"step":2},{"step":3}]})");
+  EXPECT_EQ(h.Body(2), R"({"history":[{"step":3}]})");
+  EXPECT_EQ(h.Body(3), R"({"history":[]})");
+  EXPECT_EQ(h.Body(99), R"({"history":[]})");
+  EXPECT_EQ(h.size(), 3u);
+}
+
+TEST(AnswersTest, OneErrorBody) {
+  EXPECT_EQ(Json::parse(ErrorBody(Error::Semantic("unknown world 'x'", "world.name"))),
+            Json::parse(R"({"error":{"code":"semantic_error","message":"unknown world 'x'","field":"world.name"}})"));
+  EXPECT_EQ(ErrorBody("busy", "the session is already stepping"),
+            R"({"error":{"code":"busy","field":null,"message":"the session is already stepping"}})");
+}
+
+TEST(AnswersTest, AnExperimentWithItsStoredSummaryIsWhatWritingItParsedGives) {
+  ExperimentStatus e{"e3", 17.5, "done", 2, 2, R"({"runs":2,"seed":1})", "", R"({"runs":2,"summary":{"batch":[]}})"};
+  Json expected = {{"id", "e3"},       {"created", 17.5},
+                   {"status", "done"}, {"runs_done", 2},
+                   {"runs", 2},        {"request", Json::parse(e.request)},
+                   {"summary", Json::parse(e.summary)}};
+  EXPECT_EQ(ExperimentText(e, true), expected.dump());
+  expected.erase("summary");
+  EXPECT_EQ(ExperimentText(e, false), expected.dump());
+  e.status = "failed";
+  e.error = "boom";
+  e.summary.clear();
+  EXPECT_EQ(Json::parse(ExperimentBody(e, true))["experiment"]["error"], "boom");
+  EXPECT_FALSE(Json::parse(ExperimentBody(e, true))["experiment"].contains("summary"));
+  EXPECT_EQ(StoredRuns(e.request), 2);
+  EXPECT_EQ(StoredRuns("not json"), 0);
+  EXPECT_EQ(StoredRunsDone(R"({"runs":4})"), 4);
+}
+
+}  // namespace
+}  // namespace rulelab::api
