@@ -23,28 +23,39 @@ bool SafeName(const std::string& s) {
 
 }  // namespace
 
+const char* WorldKindName(WorldKind kind) {
+  switch (kind) {
+    case WorldKind::kDesk: return "desk";
+    case WorldKind::kRules: return "rules";
+    case WorldKind::kData: return "data";
+  }
+  return "desk";
+}
+
 Result<WorldRequest> WorldRequestFromJson(const Json& j) {
   WorldRequest w;
   if (!j.is_object()) return Bad("world", "expected an object");
+  std::string kind = WorldKindName(w.kind);
   if (j.contains("kind")) {
-    RULELAB_ASSIGN_OR_RETURN(w.kind, GetString(j["kind"], "world.kind"));
+    RULELAB_ASSIGN_OR_RETURN(kind, GetString(j["kind"], "world.kind"));
   }
   auto allow = [&](std::initializer_list<const char*> keys) -> Status {
     for (auto it = j.begin(); it != j.end(); ++it) {
       bool ok = it.key() == "kind";
       for (const char* k : keys) ok = ok || it.key() == k;
-      if (!ok) return Bad("world." + it.key(), "unknown member for a " + w.kind + " world");
+      if (!ok) return Bad("world." + it.key(), "unknown member for a " + kind + " world");
     }
     return Status::Ok();
   };
-  if (w.kind == "desk") {
+  if (kind == "desk") {
     RULELAB_RETURN_IF_ERROR(allow({"scenario"}));
     if (j.contains("scenario")) {
       RULELAB_ASSIGN_OR_RETURN(w.scenario, GetString(j["scenario"], "world.scenario"));
     }
     if (!SafeName(w.scenario)) return Bad("world.scenario", "not a scenario name");
-  } else if (w.kind == "rules") {
+  } else if (kind == "rules") {
     RULELAB_RETURN_IF_ERROR(allow({"name", "symbols", "rules", "state", "noise"}));
+    w.kind = WorldKind::kRules;
     w.scenario.clear();
     if (j.contains("name")) {
       RULELAB_ASSIGN_OR_RETURN(w.name, GetString(j["name"], "world.name"));
@@ -61,13 +72,15 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
       RULELAB_ASSIGN_OR_RETURN(w.state, GetString(j["state"], "world.state"));
     }
     if (j.contains("noise")) {
-      RULELAB_ASSIGN_OR_RETURN(w.noise, GetString(j["noise"], "world.noise"));
-      if (w.noise != "flip" && w.noise != "none") return Bad("world.noise", "must be \"flip\" or \"none\"");
+      RULELAB_ASSIGN_OR_RETURN(std::string noise, GetString(j["noise"], "world.noise"));
+      const std::optional<NoiseModel> model = ParseNoiseModel(noise);
+      if (!model) return Bad("world.noise", "must be \"flip\" or \"none\"");
+      w.noise = *model;
     }
-  } else if (w.kind == "data") {
+  } else if (kind == "data") {
     RULELAB_RETURN_IF_ERROR(allow({"symbols", "experiences"}));
+    w.kind = WorldKind::kData;
     w.scenario.clear();
-    w.noise.clear();
     if (!j.contains("symbols")) return Bad("world.symbols", "missing");
     if (!j.contains("experiences")) return Bad("world.experiences", "missing");
     RULELAB_ASSIGN_OR_RETURN(w.symbols, GetString(j["symbols"], "world.symbols"));
@@ -80,7 +93,7 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
       return Bad("world.experiences", "expected SASAS text or an array of experiences");
     }
   } else {
-    return Bad("world.kind", "unknown world kind '" + w.kind + "' (desk, rules or data)");
+    return Bad("world.kind", "unknown world kind '" + kind + "' (desk, rules or data)");
   }
   return w;
 }
@@ -138,10 +151,10 @@ Result<SessionRequest> SessionRequestFromBody(std::string_view body) {
 }
 
 Json ToJson(const WorldRequest& w) {
-  Json world = {{"kind", w.kind}};
-  if (w.kind == "desk") {
+  Json world = {{"kind", WorldKindName(w.kind)}};
+  if (w.kind == WorldKind::kDesk) {
     world["scenario"] = w.scenario;
-  } else if (w.kind == "rules") {
+  } else if (w.kind == WorldKind::kRules) {
     if (!w.name.empty()) {
       world["name"] = w.name;
     } else {
@@ -149,7 +162,7 @@ Json ToJson(const WorldRequest& w) {
       world["rules"] = w.rules;
       world["state"] = w.state;
     }
-    world["noise"] = w.noise;
+    world["noise"] = NoiseModelName(w.noise);
   } else {
     world["symbols"] = w.symbols;
     world["experiences"] = w.experiences_json.is_array() ? w.experiences_json : Json(w.experiences_text);

@@ -28,15 +28,19 @@
 #include "api/json_mapping.h"
 #include "engine/core/rng.h"
 #include "engine/learn/learner.h"
+#include "engine/world/rules_world.h"
 
 namespace rulelab::api {
 
+enum class WorldKind { kDesk, kRules, kData };
+const char* WorldKindName(WorldKind kind);  // "desk", "rules", "data"
+
 struct WorldRequest {
-  std::string kind = "desk";
+  WorldKind kind = WorldKind::kDesk;
   std::string scenario = "thesis";  // desk
   std::string name;                 // rules: a built-in world
   std::string symbols, rules, state;  // rules: inline files; data: symbols
-  std::string noise = "flip";       // rules
+  NoiseModel noise = NoiseModel::kFlipLiteral;  // rules
   std::string experiences_text;     // data, libPRADA format
   Json experiences_json;            // data, JSON format (an array), or null
 };

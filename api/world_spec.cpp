@@ -83,24 +83,24 @@ Result<WorldSpec> ParseWorldSpec(const std::string& spec) {
 }
 
 Result<WorldSpec> WorldSpecFromRequest(const WorldRequest& w, const std::string& data_dir) {
-  if (w.kind == "desk") {
+  if (w.kind == WorldKind::kDesk) {
     auto scenario = desk::FindBuiltinScenario(w.scenario);
     if (!scenario) return Error::Semantic("unknown scenario '" + w.scenario + "'", "world.scenario");
     return WorldSpec(DeskWorldSpec{*std::move(scenario)});
   }
-  if (w.kind == "rules" && !w.name.empty()) {
+  if (w.kind == WorldKind::kRules && !w.name.empty()) {
     // A built-in world keeps the flip noise whatever "noise" says. So it has always been, and
     // sessions stored with "noise":"none" must replay as they ran: making "noise" apply here
     // needs a new version of the stored request.
     return BuiltinRulesWorld(w.name, data_dir);
   }
-  if (w.kind == "rules") {
+  if (w.kind == WorldKind::kRules) {
     RulesWorldSpec r;
     r.source = RulesWorldSpec::Source::kTexts;
     r.symbols = w.symbols;
     r.rules = w.rules;
     r.state = w.state;
-    r.noise = *ParseNoiseModel(w.noise);  // checked when the request was read
+    r.noise = w.noise;
     return WorldSpec(std::move(r));
   }
   return DataFromRequest(w);

@@ -22,5 +22,5 @@ add_library(rulelab_server
 )
 target_include_directories(rulelab_server PUBLIC ${PROJECT_SOURCE_DIR})
 # cpp-httplib is not header-only in Debian: compile with its flags and link the library, or
-# the Request/Client layouts differ from the library's (../shared/STACK.md).
+# the Request/Client layouts differ from the library's.
 target_link_libraries(rulelab_server PUBLIC rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render PkgConfig::SQLITE)

@@ -36,7 +36,7 @@ Result<std::shared_ptr<Experiment>> Experiments::Prepare(const api::ExperimentRe
   auto e = std::make_shared<Experiment>();
   e->spec_ = api::ToExperimentSpec(request);
   RULELAB_RETURN_IF_ERROR(ValidateSpec(e->spec_));
-  if (request.world.kind == "data") {
+  if (request.world.kind == api::WorldKind::kData) {
     return Error::InvalidArgument("an experiment needs a world to act in (desk or rules), not data", "world.kind");
   }
   RULELAB_ASSIGN_OR_RETURN(WorldSpec world, api::WorldSpecFromRequest(request.world, data_dir_));

@@ -6,8 +6,6 @@ namespace rulelab::server {
 
 namespace {
 
-constexpr const char* kNoPicture = "this session's world has no picture (only desk worlds do)";
-
 // ?width=&height=&camera=, within the renderer's and the server's bounds (the camera is
 // checked when the picture is taken: presets frame the scene).
 Result<PictureRequest> PictureRequestOf(const httplib::Request& req, const ServerLimits& limits) {
@@ -21,18 +19,37 @@ Result<PictureRequest> PictureRequestOf(const httplib::Request& req, const Serve
   return p;
 }
 
+// What a picture is of: the session, its scene now and the size and camera asked for; or
+// nothing, after answering what is wrong.
+struct PictureOf {
+  std::shared_ptr<Session> session;
+  Scene scene;
+  PictureRequest request;
+};
+std::optional<PictureOf> PictureOr4xx(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return std::nullopt;
+  std::optional<Scene> scene = session->CurrentScene();
+  if (!scene) {
+    SendError(res, Error::Semantic("this session's world has no picture (only desk worlds do)"));
+    return std::nullopt;
+  }
+  auto request = PictureRequestOf(req, s.options.limits);
+  if (!request.ok()) {
+    SendError(res, request.error());
+    return std::nullopt;
+  }
+  return PictureOf{std::move(session), *std::move(scene), std::move(request).value()};
+}
+
 }  // namespace
 
 void GetSnapshot(Services& s, const httplib::Request& req, httplib::Response& res) {
-  auto session = SessionOr404(s, req, res);
-  if (!session) return;
-  const std::optional<Scene> scene = session->CurrentScene();
-  if (!scene) return SendError(res, Error::Semantic(kNoPicture));
-  auto request = PictureRequestOf(req, s.options.limits);
-  if (!request.ok()) return SendError(res, request.error());
+  auto p = PictureOr4xx(s, req, res);
+  if (!p) return;
   // The step and the scene are read together enough: a step published in between only makes
   // the cache key name the older step for the newer picture once, which the next step replaces.
-  auto picture = s.pictures.Take(session->id(), session->steps(), *scene, request.value());
+  auto picture = s.pictures.Take(p->session->id(), p->session->steps(), p->scene, p->request);
   if (!picture.ok()) return SendError(res, picture.error());
   res.set_header("Cache-Control", "no-store");
   res.set_header("X-Rulelab-Labels", picture.value().labels);
@@ -40,13 +57,9 @@ void GetSnapshot(Services& s, const httplib::Request& req, httplib::Response& re
 }
 
 void GetReplay(Services& s, const httplib::Request& req, httplib::Response& res) {
-  auto session = SessionOr404(s, req, res);
-  if (!session) return;
-  const std::optional<Scene> scene = session->CurrentScene();
-  if (!scene) return SendError(res, Error::Semantic(kNoPicture));
-  auto request = PictureRequestOf(req, s.options.limits);
-  if (!request.ok()) return SendError(res, request.error());
-  auto body = s.pictures.Replay(session->steps(), *scene, session->LastActionFrames(), request.value());
+  auto p = PictureOr4xx(s, req, res);
+  if (!p) return;
+  auto body = s.pictures.Replay(p->session->steps(), p->scene, p->session->LastActionFrames(), p->request);
   if (!body.ok()) return SendError(res, body.error());
   SendJson(res, 200, std::move(body).value());
 }

@@ -3,7 +3,8 @@
 // Exceptions are not used inside engine/. A function that can fail on user input
 // (a file, a parameter, an action naming an unknown object) returns Result<T>;
 // the caller inspects ok() and either uses value() or passes error() upward.
-// The api/ and server/ layers turn an Error into an HTTP status and a JSON body.
+// The server turns an Error into an HTTP status (server/http.h, HttpStatus: the one place) and
+// api/ into the JSON error body (api::ErrorJson).
 #pragma once
 
 #include <cassert>
@@ -13,7 +14,7 @@
 
 namespace rulelab {
 
-// The class of an error; api/ maps each to an HTTP status.
+// The class of an error; server/http.h maps each to an HTTP status (given here for reference).
 enum class ErrorCode {
   kInvalidArgument,  // a parameter is out of range or of the wrong form (HTTP 400)
   kParseError,       // a file or text does not follow its grammar (HTTP 400)

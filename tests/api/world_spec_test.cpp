@@ -79,7 +79,7 @@ TEST(WorldSpecTest, RequestedWorlds) {
   EXPECT_EQ(std::get<RulesWorldSpec>(texts).label, "world");
 
   WorldRequest data;
-  data.kind = "data";
+  data.kind = WorldKind::kData;
   ASSERT_OK_AND_ASSIGN(data.symbols, prada::ReadFile(rulelab::testing::DataPath("desktop/symbols.dat")));
   ASSERT_OK_AND_ASSIGN(data.experiences_text, prada::ReadFile(rulelab::testing::DataPath("desktop/data.dat")));
   ASSERT_OK_AND_ASSIGN(WorldSpec uploaded, WorldSpecFromRequest(data, kData));

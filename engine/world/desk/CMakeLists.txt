@@ -1,5 +1,5 @@
 # The Bullet desk world (issue 5): a library of its own, so that only what uses the desk world
-# links Bullet. Bullet comes through pkg-config: Debian's BulletConfig.cmake is broken (STACK.md).
+# links Bullet. Bullet comes through pkg-config: Debian's BulletConfig.cmake is broken.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 
 # The desk world's symbols file is embedded into the library at configure time, so that every
