@@ -25,7 +25,7 @@ std::string ErrorBody(const std::string& code, const std::string& message, const
 struct SessionSummary {
   std::string id;
   double created = 0;
-  SessionRequest request;
+  const SessionRequest* request = nullptr;  // the session's own (not copied: it may hold an upload)
   int64_t steps = 0;
   bool busy = false;
   bool has_world = false;

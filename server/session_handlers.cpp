@@ -43,8 +43,9 @@ void CreateSession(Services& s, const httplib::Request& req, httplib::Response& 
 }
 
 void ListSessions(Services& s, const httplib::Request&, httplib::Response& res) {
+  const auto sessions = s.sessions.All();  // alive while their summaries are written
   std::vector<api::SessionSummary> all;
-  for (const auto& session : s.sessions.All()) all.push_back(Summary(*session));
+  for (const auto& session : sessions) all.push_back(Summary(*session));
   SendJson(res, 200, api::SessionListBody(all));
 }
 

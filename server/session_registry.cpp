@@ -96,7 +96,7 @@ api::SessionSummary Summary(const Session& s) {
   api::SessionSummary summary;
   summary.id = s.id();
   summary.created = s.created();
-  summary.request = s.request();
+  summary.request = &s.request();
   summary.steps = s.steps();
   summary.busy = s.busy();
   summary.has_world = s.has_world();

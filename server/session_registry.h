@@ -46,7 +46,8 @@ class SessionRegistry {
   uint64_t next_ = 1;
 };
 
-// What GET /api/v1/sessions/{id} shows of a session.
+// What GET /api/v1/sessions/{id} shows of a session. REQUIRES: `s` outlives the summary (it
+// points to the session's request).
 api::SessionSummary Summary(const Session& s);
 
 }  // namespace rulelab::server

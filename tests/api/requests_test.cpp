@@ -159,6 +159,26 @@ TEST(AnswersTest, OneErrorBody) {
             R"({"error":{"code":"busy","field":null,"message":"the session is already stepping"}})");
 }
 
+TEST(AnswersTest, ASessionShowsWhatItHas) {
+  ASSERT_OK_AND_ASSIGN(SessionRequest request, SessionRequestFromBody(R"({"name":"mine","seed":3})"));
+  SessionSummary s{"s4", 12.5, &request, 0, false, true, std::nullopt, false, std::nullopt};
+  Json j = Json::parse(SessionBody(s));
+  EXPECT_EQ(j["config"], ToJson(request));
+  EXPECT_EQ(j["name"], "mine");
+  for (const char* absent : {"steps_left", "failed", "last_step"}) EXPECT_FALSE(j.contains(absent)) << absent;
+  HistoryRecord last;
+  last.step = 9;
+  s.steps = 9;
+  s.steps_left = 20;
+  s.failed = true;
+  s.last_step = last;
+  j = Json::parse(SessionListBody({s}))["sessions"][0];
+  EXPECT_EQ(j["steps_left"], 20);
+  EXPECT_EQ(j["failed"], true);
+  EXPECT_EQ(j["last_step"], ToJson(last));
+  EXPECT_EQ(j["steps"], 9);
+}
+
 TEST(AnswersTest, AnExperimentWithItsStoredSummaryIsWhatWritingItParsedGives) {
   ExperimentStatus e{"e3", 17.5, "done", 2, 2, R"({"runs":2,"seed":1})", "", R"({"runs":2,"summary":{"batch":[]}})"};
   Json expected = {{"id", "e3"},       {"created", 17.5},
