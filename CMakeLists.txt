@@ -14,6 +14,12 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
 set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_MODULE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+# Position-independent code everywhere: the static libraries are linked into the modules the
+# program loads at first use (the renderer, render/module.h) as well as into the program.
+# Without semantic interposition, -fPIC inlines and calls as directly as -fPIE does.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 option(RULELAB_BUILD_TESTS "Build the unit and API tests" ON)
 option(RULELAB_BUILD_BENCHMARKS "Build the benchmark programs" ON)
@@ -36,6 +42,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 include(CTest)
+include(cmake/layers.cmake)
+include(cmake/modules.cmake)
 
 add_subdirectory(engine)
 if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)

@@ -29,4 +29,4 @@ extern const size_t kNumFiles = @desk_data_count@;
 
 add_library(rulelab_api json_mapping.cpp experiment_json.cpp learner_json.cpp world_spec.cpp session_json.cpp
             scenario_json.cpp ${CMAKE_CURRENT_BINARY_DIR}/desk_data.cpp)
-target_link_libraries(rulelab_api PUBLIC rulelab_engine rulelab_desk nlohmann_json::nlohmann_json)
+rulelab_layer(rulelab_api USES rulelab_engine rulelab_desk nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/experiment/experiment.h"
-#include "render/renderer.h"
+#include "render/module.h"
 
 namespace rulelab::cli {
 
@@ -41,9 +41,10 @@ void AddRenderCommand(CLI::App& app) {
     options.height = opt->height;
     options.camera = OrExit(render::CameraPreset(opt->camera, *scene));
     OrExit(render::ValidateOptions(options));
-    auto renderer = OrExit(render::Renderer::Create(), kExitFailure);
-    const render::Frame frame = OrExit(renderer->Render(*scene, options), kExitFailure);
-    WriteTextFile(opt->out, OrExit(render::EncodePng(frame.image), kExitFailure));
+    // One renderer, at normal priority, in the module loaded here (render/module.h).
+    auto renderer = OrExit(render::LoadRendererPool(1, 0), kExitFailure);
+    const render::RenderedPng frame = OrExit(renderer->RenderPng(*scene, options), kExitFailure);
+    WriteTextFile(opt->out, frame.png);
     if (opt->labels) {
       api::Json list = api::Json::array();
       for (const auto& a : frame.anchors) list.push_back({{"id", a.id}, {"x", a.x}, {"y", a.y}, {"visible", a.visible}});

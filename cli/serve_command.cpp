@@ -1,23 +1,15 @@
-// rulelab serve: the HTTP service with the dashboard (server/app.h).
-#include <signal.h>
-
-#include <cstdio>
+// rulelab serve: the HTTP service with the dashboard (server/app.h), in the server module
+// (server/module.h), which only this command loads.
 #include <memory>
-#include <thread>
 
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "server/app.h"
+#include "server/module.h"
 
 namespace rulelab::cli {
 
 void AddServeCommand(CLI::App& app) {
-  struct Options {
-    server::ServerOptions server;
-    bool routes = false;
-    bool demo = false;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<server::ServeCommand>();
   auto& s = opt->server;
   CLI::App* cmd = app.add_subcommand("serve", "run the HTTP API and the dashboard");
   cmd->add_option("--host", s.host, "address to listen on (loopback by default)")->capture_default_str();
@@ -41,35 +33,10 @@ void AddServeCommand(CLI::App& app) {
   cmd->add_flag("--demo", opt->demo, "create the demo session (thesis scenario, incremental + exact) if there is none");
   cmd->add_flag("--routes", opt->routes, "print the API's routes and exit");
   cmd->callback([opt]() {
-    if (opt->routes) {
-      for (const auto& r : server::App::Routes()) std::printf("%s %s\n", r.method.c_str(), r.path.c_str());
-      return;
-    }
-    // Signals are taken by one thread that stops the server cleanly.
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-    auto app = OrExit(server::App::Create(opt->server), kExitFailure);
-    for (const auto& p : app->restore_problems()) std::fprintf(stderr, "rulelab: not restored: %s\n", p.c_str());
-    if (opt->demo && app->num_sessions() == 0) {
-      auto demo = app->NewSession(OrExit(api::SessionRequestFromJson(api::Json::object())));
-      if (!demo.ok()) std::fprintf(stderr, "rulelab: no demo session: %s\n", demo.error().message().c_str());
-    }
-    const int port = OrExit(app->Bind(), kExitFailure);
-    std::printf("rulelab: dashboard at http://%s:%d/  (API at /api/v1, %zu sessions)\n", opt->server.host.c_str(), port,
-                app->num_sessions());
-    std::fflush(stdout);
-    std::thread waiter([&app, signals]() {
-      int sig = 0;
-      sigwait(&signals, &sig);
-      app->Stop();
-    });
-    app->Listen();
-    // Wake the waiter if the server stopped on its own.
-    pthread_kill(waiter.native_handle(), SIGTERM);
-    waiter.join();
+    void* entry = OrExit(ModuleEntryPoint(server::kServerModule, "rulelab_server_module_serve"), kExitFailure);
+    Status status;
+    reinterpret_cast<decltype(&rulelab_server_module_serve)>(entry)(opt.get(), &status);
+    OrExit(status, kExitFailure);
   });
 }
 

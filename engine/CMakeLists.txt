@@ -1,36 +1,15 @@
 # engine/: the relational core, the learner and the worlds. No HTTP, no JSON, no GL.
-add_library(rulelab_engine
-  core/result.cpp
-  logic/vocabulary.cpp
-  logic/state.cpp
-  logic/facts.cpp
-  logic/rule.cpp
-  logic/coverage.cpp
-  logic/score.cpp
-  logic/prediction.cpp
-  formats/prada_text.cpp
-  formats/prada_symbols.cpp
-  formats/prada_experiences.cpp
-  formats/prada_rules.cpp
-  formats/prada_check.cpp
-  learn/dataset.cpp
-  learn/fit.cpp
-  learn/outcomes.cpp
-  learn/rule_edit.cpp
-  learn/evaluator.cpp
-  learn/hypothesis.cpp
-  learn/operators.cpp
-  learn/search.cpp
-  learn/learner.cpp
-  learn/reduction.cpp
-  world/rules_world.cpp
-  experiment/experiment.cpp
-)
-target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
-pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
-target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE PkgConfig::NAUTY)
+# One library per folder, each linking only the layers docs/architecture.md allows it
+# (rulelab_layer_library, cmake/layers.cmake).
+add_subdirectory(core)
+add_subdirectory(logic)
+add_subdirectory(formats)
+add_subdirectory(learn)
+add_subdirectory(world)  # and world/desk, the Bullet desk world
+add_subdirectory(experiment)
 
-# The Bullet desk world is a library of its own (it links Bullet; the core does not).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world/desk/CMakeLists.txt)
-  add_subdirectory(world/desk)
-endif()
+# Everything but the desk world (which links Bullet), for programs and tests that use the
+# engine as a whole.
+add_library(rulelab_engine INTERFACE)
+target_link_libraries(rulelab_engine INTERFACE
+  rulelab_core rulelab_logic rulelab_formats rulelab_learn rulelab_world rulelab_experiment)

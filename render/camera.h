@@ -1,5 +1,6 @@
 // The renderer's camera: an orbit around a target, given by azimuth, elevation and distance,
-// with named presets that frame a scene. Plain math, no GL: usable and testable without a context.
+// with named presets that frame a scene. Plain data, no GL and no Eigen: the matrices the
+// renderer draws with are in render/camera_math.h, private to render/.
 //
 // Angles are in degrees in the scene's frame (metres, z up, engine/world/scene.h). The camera
 // looks at `target` from
@@ -11,8 +12,6 @@
 
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "engine/core/result.h"
 #include "engine/world/scene.h"
@@ -44,18 +43,5 @@ Status ValidateCamera(const Camera& camera);
 // image at least as wide as it is tall). Fails with InvalidArgument (field "camera") for an
 // unknown name, and (field "scene") when the scene's focus or extent is not finite or extent <= 0.
 Result<Camera> CameraPreset(const std::string& name, const Scene& scene);
-
-// Where the eye is, in scene coordinates. REQUIRES: ValidateCamera(camera).ok().
-Eigen::Vector3f EyePosition(const Camera& camera);
-
-// World to eye coordinates (right-handed, looking down -z). REQUIRES: ValidateCamera(camera).ok().
-Eigen::Matrix4f ViewMatrix(const Camera& camera);
-
-// OpenGL's perspective projection (clip z in [-w, w]) for `aspect` = width / height.
-// REQUIRES: ValidateCamera(camera).ok(), aspect > 0, 0 < near_m < far_m.
-Eigen::Matrix4f ProjectionMatrix(const Camera& camera, float aspect, float near_m, float far_m);
-
-// A right-handed look-at matrix; `up` must not be parallel to eye - centre.
-Eigen::Matrix4f LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& centre, const Eigen::Vector3f& up);
 
 }  // namespace rulelab::render

@@ -1,24 +1,23 @@
-// A fixed set of renderers shared by the sessions of a server. Each renderer (one OSMesa
-// context) lives on a thread of its own, is made there and draws only there: a call hands its
-// scene to the first free renderer's thread, waits for the frame, and encodes the PNG on the
-// calling thread. Contexts are never moved between threads: one context per thread is the
-// pattern STACK.md found sound, and it keeps every context's thread (and llvmpipe's threads,
-// made from it) at the priority the pool was given.
+// A fixed set of renderers shared by the sessions of a server, behind an interface with no GL:
+// the server and `rulelab render` hold a RendererPool made in the renderer's module
+// (LoadRendererPool, render/module.h), so that the programs that never draw never load OSMesa.
+//
+// What a pool does: each renderer (one OSMesa context) lives on a thread of its own, is made
+// there and draws only there: a call hands its scene to the first free renderer's thread,
+// waits for the frame, and encodes the PNG on the calling thread. Contexts are never moved
+// between threads: one context per thread is the pattern found sound for OSMesa, and it keeps
+// every context's thread (and llvmpipe's threads, made from it) at the priority the pool was
+// given.
 #pragma once
 
-#include <condition_variable>
 #include <cstddef>
-#include <deque>
-#include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "engine/core/result.h"
 #include "engine/world/scene.h"
-#include "render/renderer.h"
+#include "render/options.h"
 
 namespace rulelab::render {
 
@@ -26,7 +25,7 @@ namespace rulelab::render {
 inline constexpr size_t kMaxReplayFrames = 240;
 inline constexpr int kMaxPoolSize = 64;
 
-// A frame as PNG bytes, with its size and its label anchors (see Frame and LabelAnchor).
+// A frame as PNG bytes, with its size and its label anchors (see LabelAnchor).
 struct RenderedPng {
   std::string png;
   int width = 0;
@@ -46,21 +45,24 @@ class RendererPool {
   // Past 8 each context would only add memory (its render targets and compiled shaders).
   static int DefaultSize();
 
-  // Creates `size` renderers, each on a thread of its own; 0 means DefaultSize(). The threads
-  // (and llvmpipe's, which inherit it) run at `nice` (0-19) so that drawing can yield to
-  // request threads. Fails with InvalidArgument (field "size") outside [0, kMaxPoolSize] or
-  // "nice" outside [0, 19], or as Renderer::Create fails.
+  // Creates `size` renderers in this program, each on a thread of its own; 0 means
+  // DefaultSize(). The threads (and llvmpipe's, which inherit it) run at `nice` (0-19) so that
+  // drawing can yield to request threads. Fails with InvalidArgument (field "size") outside
+  // [0, kMaxPoolSize] or "nice" outside [0, 19], or as Renderer::Create fails.
+  // Defined by the renderer's library (rulelab_render, which links OSMesa): the renderer's tests,
+  // its benchmark and the module use it; every other program calls LoadRendererPool instead.
   static Result<std::unique_ptr<RendererPool>> Create(int size = 0, int nice = 0);
-  ~RendererPool();
 
+  virtual ~RendererPool() = default;
   RendererPool(const RendererPool&) = delete;
   RendererPool& operator=(const RendererPool&) = delete;
 
-  int size() const { return int(threads_.size()); }
+  virtual int size() const = 0;
 
-  // Renders and encodes one frame. Blocks while every renderer is busy. Fails as
-  // Renderer::Render and EncodePng fail; invalid options fail at once, without waiting.
-  Result<RenderedPng> RenderPng(const Scene& scene, const RenderOptions& options);
+  // Renders and encodes one frame. Blocks while every renderer is busy. Fails with
+  // InvalidArgument as ValidateOptions fails (at once, without waiting) or ValidateScene fails,
+  // Internal on a GL error or as EncodePng fails.
+  virtual Result<RenderedPng> RenderPng(const Scene& scene, const RenderOptions& options) = 0;
 
   // Renders and encodes `scenes` one after the other, e.g. the frames of an action's replay,
   // handing over one frame at a time so that other callers wait at most one frame. (Spreading
@@ -68,21 +70,11 @@ class RendererPool {
   // The result has one entry per scene, identical to what RenderPng gives for it. Fails with
   // InvalidArgument (field "frames") for more than kMaxReplayFrames scenes; otherwise with
   // the error of the first frame that fails, prefixed by "frame <index>", at once.
-  Result<std::vector<RenderedPng>> RenderFrames(const std::vector<Scene>& scenes, const RenderOptions& options);
+  virtual Result<std::vector<RenderedPng>> RenderFrames(const std::vector<Scene>& scenes,
+                                                        const RenderOptions& options) = 0;
 
- private:
+ protected:
   RendererPool() = default;
-  // One renderer's thread: makes the renderer (reporting how that went through `made`), then
-  // draws what is handed over until the pool is destroyed.
-  void Serve(int nice, std::function<void(Status)> made);
-  // Draws on the first free renderer's thread; the PNG is encoded on the calling thread.
-  Result<RenderedPng> RenderOne(const Scene& scene, const RenderOptions& options);
-
-  std::vector<std::thread> threads_;
-  std::mutex mutex_;
-  std::condition_variable work_changed_;
-  std::deque<std::function<void(Renderer&)>> work_;  // guarded by mutex_
-  bool stopping_ = false;                            // guarded by mutex_
 };
 
 }  // namespace rulelab::render

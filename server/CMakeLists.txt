@@ -12,4 +12,7 @@ add_library(rulelab_server
 target_include_directories(rulelab_server PUBLIC ${PROJECT_SOURCE_DIR})
 # cpp-httplib is not header-only in Debian: compile with its flags and link the library, or
 # the Request/Client layouts differ from the library's (../shared/STACK.md).
-target_link_libraries(rulelab_server PUBLIC rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render PkgConfig::SQLITE)
+rulelab_layer(rulelab_server USES rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render_api PkgConfig::SQLITE)
+
+# The module `rulelab serve` opens (server/module.h): nothing else loads httplib or SQLite.
+rulelab_module(rulelab_server_module FILE rulelab_server SOURCES module_entry.cpp LINKS rulelab_server)

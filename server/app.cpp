@@ -1,7 +1,7 @@
 // Eigen (via the learner) must come before httplib.h: httplib includes <resolv.h>, whose
 // `_res` macro breaks Eigen 3.4 (../shared/STACK.md).
 #include "server/app.h"
-#include "render/renderer_pool.h"
+#include "render/module.h"
 
 #include <httplib.h>
 #include <sys/socket.h>
@@ -770,7 +770,7 @@ Result<render::RendererPool*> App::Renderers() {
     // One renderer: on 2 cores two are no faster in all, and with two drawing at once llvmpipe
     // (Mesa 22.3.6) crashed under the load benchmark (docs/renderer.md). Rendering is work,
     // below the HTTP threads' priority: nice 5, which llvmpipe's own threads inherit.
-    auto pool = render::RendererPool::Create(1, 5);
+    auto pool = render::LoadRendererPool(1, 5);  // the renderer module, opened at the first picture
     if (!pool.ok()) return Error::Internal("the renderer could not start: " + pool.error().message());
     renderers_ = std::move(pool).value();
   }

@@ -13,7 +13,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(rulelab_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-foreach(lib rulelab_engine rulelab_api)
+foreach(lib rulelab_core rulelab_logic rulelab_formats rulelab_learn rulelab_world rulelab_experiment rulelab_api)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${rulelab_fuzz_sanitizers})
   target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
 endforeach()

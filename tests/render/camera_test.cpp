@@ -1,5 +1,6 @@
 // The camera's math and presets, without GL.
 #include "render/camera.h"
+#include "render/camera_math.h"
 
 #include <Eigen/Geometry>
 

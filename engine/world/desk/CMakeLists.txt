@@ -9,4 +9,4 @@ add_library(rulelab_desk
   desk_scene.cpp
   desk_world.cpp
 )
-target_link_libraries(rulelab_desk PUBLIC rulelab_engine PRIVATE PkgConfig::BULLET)
+rulelab_layer(rulelab_desk USES rulelab_world PRIVATE PkgConfig::BULLET)

@@ -1,0 +1,8 @@
+# engine/world: the World interface, the plain-data Scene, the rules world (which reads its
+# ground truth from libPRADA files).
+rulelab_layer_library(rulelab_world SOURCES rules_world.cpp USES rulelab_logic PRIVATE rulelab_formats)
+
+# The Bullet desk world is a library of its own (it links Bullet; nothing else in engine does).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/desk/CMakeLists.txt)
+  add_subdirectory(desk)
+endif()

@@ -1,0 +1,60 @@
+// The server module's entry points (server/module.h). The module is compiled with hidden
+// visibility and links its static libraries with --exclude-libs, so these are all it exports.
+#include "server/module.h"
+
+#include <signal.h>
+
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "api/session_json.h"
+
+namespace rulelab::server {
+namespace {
+
+Status Serve(const ServeCommand& command) {
+  if (command.routes) {
+    for (const auto& r : App::Routes()) std::printf("%s %s\n", r.method.c_str(), r.path.c_str());
+    return Status::Ok();
+  }
+  // Signals are taken by one thread that stops the server cleanly.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<App> app, App::Create(command.server));
+  for (const auto& p : app->restore_problems()) std::fprintf(stderr, "rulelab: not restored: %s\n", p.c_str());
+  if (command.demo && app->num_sessions() == 0) {
+    RULELAB_ASSIGN_OR_RETURN(const api::SessionRequest request, api::SessionRequestFromJson(api::Json::object()));
+    auto demo = app->NewSession(request);
+    if (!demo.ok()) std::fprintf(stderr, "rulelab: no demo session: %s\n", demo.error().message().c_str());
+  }
+  RULELAB_ASSIGN_OR_RETURN(const int port, app->Bind());
+  std::printf("rulelab: dashboard at http://%s:%d/  (API at /api/v1, %zu sessions)\n", command.server.host.c_str(),
+              port, app->num_sessions());
+  std::fflush(stdout);
+  std::thread waiter([&app, signals]() {
+    int sig = 0;
+    sigwait(&signals, &sig);
+    app->Stop();
+  });
+  app->Listen();
+  // Wake the waiter if the server stopped on its own.
+  pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
+  return Status::Ok();
+}
+
+}  // namespace
+}  // namespace rulelab::server
+
+#define RULELAB_MODULE_EXPORT extern "C" __attribute__((visibility("default")))
+
+RULELAB_MODULE_EXPORT const char* rulelab_module_build() { return RULELAB_MODULE_BUILD; }
+
+RULELAB_MODULE_EXPORT void rulelab_server_module_serve(const rulelab::server::ServeCommand* command,
+                                                       rulelab::Status* status) {
+  *status = rulelab::server::Serve(*command);
+}
