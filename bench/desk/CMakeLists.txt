@@ -1,4 +1,4 @@
 # The Bullet desk world: wall time per action and per 100-step run on the thesis scenario.
 # Figures, machine and command: docs/desk_world.md.
 add_executable(bench_desk bench_desk.cpp)
-target_link_libraries(bench_desk PRIVATE rulelab_desk rulelab_api benchmark::benchmark_main)
+target_link_libraries(bench_desk PRIVATE rulelab_desk rulelab_desk_physics rulelab_api benchmark::benchmark_main)

@@ -62,16 +62,16 @@ void BM_BuildPhysics(benchmark::State& state) {
   const ScenarioDescription d = Thesis();
   const DeskConfiguration c = InitialConfiguration(d);
   for (auto _ : state) {
-    PhysicsScene physics(d, c);
-    benchmark::DoNotOptimize(&physics);
+    const std::unique_ptr<PhysicsScene> physics = PhysicsScene::Create(d, c);
+    benchmark::DoNotOptimize(physics.get());
   }
 }
 BENCHMARK(BM_BuildPhysics)->Unit(benchmark::kMicrosecond);
 
 void BM_PhysicsStep(benchmark::State& state) {
   const ScenarioDescription d = Thesis();
-  PhysicsScene physics(d, InitialConfiguration(d));
-  for (auto _ : state) physics.Step();
+  const std::unique_ptr<PhysicsScene> physics = PhysicsScene::Create(d, InitialConfiguration(d));
+  for (auto _ : state) physics->Step();
 }
 BENCHMARK(BM_PhysicsStep)->Unit(benchmark::kMicrosecond);
 

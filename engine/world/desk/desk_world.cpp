@@ -159,7 +159,7 @@ class DeskWorld::Motion {
     return {p[0] - c_.gripper[0], p[1] - c_.gripper[1], p[2] - c_.gripper[2]};
   }
   void Physics() {
-    if (!physics_) physics_ = std::make_unique<PhysicsScene>(d_, c_);
+    if (!physics_) physics_ = PhysicsScene::Create(d_, c_);
   }
   void StepOnce() {
     physics_->Step();
@@ -187,6 +187,7 @@ Result<std::unique_ptr<DeskWorld>> DeskWorld::Create(ScenarioDescription descrip
   RULELAB_RETURN_IF_ERROR(ValidateScenario(description));
   if (!vocabulary) return Error::InvalidArgument("the desk world needs a vocabulary", "symbols");
   RULELAB_ASSIGN_OR_RETURN(DeskSymbols symbols, DeskSymbols::Resolve(*vocabulary));
+  RULELAB_RETURN_IF_ERROR(LoadPhysics());  // Bullet, perhaps from its module (physics.h)
   return std::unique_ptr<DeskWorld>(new DeskWorld(std::move(description), std::move(vocabulary), symbols));
 }
 

@@ -106,8 +106,8 @@ State Perceive(const DeskSymbols& s, const ScenarioDescription& d, const DeskCon
     }
   }
 
-  PhysicsScene physics(d, c);
-  for (const Support& sup : physics.Supports(kContactTolerance)) {
+  const std::unique_ptr<PhysicsScene> physics = PhysicsScene::Create(d, c);
+  for (const Support& sup : physics->Supports(kContactTolerance)) {
     const size_t x = static_cast<size_t>(sup.upper);
     if (c.held == sup.upper || out[x] || d.objects[x].kind == ObjectKind::kBox) continue;
     if (sup.lower < 0) {

@@ -8,6 +8,37 @@ namespace rulelab::desk {
 
 namespace {
 
+// The Bullet world of one action (see PhysicsScene).
+class BulletScene final : public PhysicsScene {
+ public:
+  BulletScene(const ScenarioDescription& d, const DeskConfiguration& c);
+  ~BulletScene() override;
+
+  void MoveHeld(const Pose& pose) override;
+  void MoveLid(int box, double angle) override;
+  void Release() override;
+  void Push(int i, const Vec3d& velocity) override;
+  void Step() override;
+  double time() const override { return static_cast<double>(steps_) * kTimeStep; }
+  bool AtRest() const override;
+  void ReadBack(DeskConfiguration& c) const override;
+  std::vector<Support> Supports(double tolerance) override;
+
+ private:
+  struct Body;
+  btRigidBody* AddBody(Body& body);
+
+  const ScenarioDescription& d_;
+  struct Bullet;
+  std::unique_ptr<Bullet> bt_;
+  std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<Body*> object_body_;  // per object index; null when out
+  std::vector<Body*> lid_body_;     // per object index; null when not a box
+  std::vector<Pose> box_pose_;      // per object index; where each box stands
+  int held_ = -1;
+  long steps_ = 0;
+};
+
 constexpr btScalar kMargin = 0.01f;               // 1 mm, in simulation units
 constexpr double kDensity = 600;                  // kg/m^3, a light wood
 constexpr btScalar kFriction = 0.8f;              // per body; Bullet multiplies the two
@@ -62,7 +93,7 @@ struct MultipointConfiguration : btDefaultCollisionConfiguration {
 
 }  // namespace
 
-struct PhysicsScene::Bullet {
+struct BulletScene::Bullet {
   MultipointConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
@@ -70,7 +101,7 @@ struct PhysicsScene::Bullet {
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
 };
 
-struct PhysicsScene::Body {
+struct BulletScene::Body {
   int index = 0;                                          // object index, kTableBody or kFloorBody
   bool lid = false;                                       // the lid of box `index`
   double mass = 0;                                        // kg; 0 for static and kinematic bodies
@@ -79,7 +110,7 @@ struct PhysicsScene::Body {
   std::unique_ptr<btRigidBody> rigid;
 };
 
-btRigidBody* PhysicsScene::AddBody(Body& body) {
+btRigidBody* BulletScene::AddBody(Body& body) {
   btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(body.mass), body.motion.get(),
                                                 body.shapes.back().get());
   if (body.mass > 0) body.shapes.back()->calculateLocalInertia(info.m_mass, info.m_localInertia);
@@ -92,7 +123,7 @@ btRigidBody* PhysicsScene::AddBody(Body& body) {
   return body.rigid.get();
 }
 
-PhysicsScene::PhysicsScene(const ScenarioDescription& d, const DeskConfiguration& c)
+BulletScene::BulletScene(const ScenarioDescription& d, const DeskConfiguration& c)
     : d_(d), bt_(std::make_unique<Bullet>()) {
   btDiscreteDynamicsWorld& world = bt_->world;
   world.setGravity(btVector3(0, 0, static_cast<btScalar>(-9.81 * kScale)));
@@ -202,22 +233,22 @@ PhysicsScene::PhysicsScene(const ScenarioDescription& d, const DeskConfiguration
   held_ = c.held;
 }
 
-PhysicsScene::~PhysicsScene() {
+BulletScene::~BulletScene() {
   // The world releases the bodies' broadphase proxies, so it goes first, while they live.
   bt_.reset();
   bodies_.clear();
 }
 
-void PhysicsScene::MoveHeld(const Pose& pose) {
+void BulletScene::MoveHeld(const Pose& pose) {
   object_body_[static_cast<size_t>(held_)]->motion->setWorldTransform(SimTransform(pose));
 }
 
-void PhysicsScene::MoveLid(int box, double angle) {
+void BulletScene::MoveLid(int box, double angle) {
   const size_t i = static_cast<size_t>(box);
   lid_body_[i]->motion->setWorldTransform(SimTransform(LidPose(d_.objects[i], box_pose_[i], angle)));
 }
 
-void PhysicsScene::Release() {
+void BulletScene::Release() {
   Body& body = *object_body_[static_cast<size_t>(held_)];
   btRigidBody& rigid = *body.rigid;
   // A kinematic body sits in the static broadphase group; re-adding it as dynamic moves it to
@@ -234,17 +265,17 @@ void PhysicsScene::Release() {
   held_ = -1;
 }
 
-void PhysicsScene::Push(int i, const Vec3d& velocity) {
+void BulletScene::Push(int i, const Vec3d& velocity) {
   btRigidBody& rigid = *object_body_[static_cast<size_t>(i)]->rigid;
   rigid.setLinearVelocity(rigid.getLinearVelocity() + Sim(velocity));
 }
 
-void PhysicsScene::Step() {
+void BulletScene::Step() {
   bt_->world.stepSimulation(static_cast<btScalar>(kTimeStep), 0, static_cast<btScalar>(kTimeStep));
   ++steps_;
 }
 
-bool PhysicsScene::AtRest() const {
+bool BulletScene::AtRest() const {
   for (const Body* body : object_body_) {
     if (body == nullptr || body->rigid->isStaticOrKinematicObject()) continue;
     const btRigidBody& r = *body->rigid;
@@ -257,7 +288,7 @@ bool PhysicsScene::AtRest() const {
   return true;
 }
 
-void PhysicsScene::ReadBack(DeskConfiguration& c) const {
+void BulletScene::ReadBack(DeskConfiguration& c) const {
   for (size_t i = 0; i < object_body_.size(); ++i) {
     const Body* body = object_body_[i];
     if (body == nullptr || body->rigid->isStaticOrKinematicObject()) continue;
@@ -265,7 +296,7 @@ void PhysicsScene::ReadBack(DeskConfiguration& c) const {
   }
 }
 
-std::vector<Support> PhysicsScene::Supports(double tolerance) {
+std::vector<Support> BulletScene::Supports(double tolerance) {
   btDiscreteDynamicsWorld& world = bt_->world;
   world.performDiscreteCollisionDetection();
   std::vector<Support> out;
@@ -294,3 +325,10 @@ std::vector<Support> PhysicsScene::Supports(double tolerance) {
 }
 
 }  // namespace rulelab::desk
+
+// Exported from the physics module (which is built with hidden visibility) and found there by
+// name; linked into a program, it is what LoadPhysics finds at once.
+extern "C" __attribute__((visibility("default"))) rulelab::desk::PhysicsScene* rulelab_desk_physics_create(
+    const rulelab::desk::ScenarioDescription* d, const rulelab::desk::DeskConfiguration* c) {
+  return new rulelab::desk::BulletScene(*d, *c);
+}

@@ -8,7 +8,7 @@ add_executable(rulelab_desk_tests
   surprises_test.cpp
 )
 target_include_directories(rulelab_desk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(rulelab_desk_tests PRIVATE rulelab_desk rulelab_api GTest::gtest_main)
+target_link_libraries(rulelab_desk_tests PRIVATE rulelab_desk rulelab_desk_physics rulelab_api GTest::gtest_main)
 target_compile_definitions(rulelab_desk_tests PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       RULELAB_CLI="$<TARGET_FILE:rulelab>")
 # The cross-process test runs the command-line program.
