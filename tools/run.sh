@@ -5,7 +5,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup.sh"
-"$root/tools/build.sh" Release "$root/build" >/dev/null
+# Only the program (and the modules it loads): not the tests and benchmarks, which
+# tools/test.sh builds.
+"$root/tools/build.sh" Release "$root/build" rulelab >/dev/null
 cd "$root"
 exec "$root/build/cli/rulelab" serve --demo --db "$root/rulelab.db" --web "$root/web" --data "$root/data" \
   --openapi "$root/api/openapi.yaml" "$@"

@@ -1,6 +1,8 @@
-// Renderer benchmarks: the representative desk scene (tests/render/scenes.h: a table, four
-// blocks, three boxes one of them open, a ball, the gripper) from the front preset.
-//   build-render/bench/render/bench_render --benchmark_min_time=3
+// Renderer benchmarks on the desk world's own scenes (engine/world/desk/desk_scene.h), from the
+// front preset: the thesis scenario as it starts (the table, four blocks, three boxes, one of
+// them open and one with a block inside, the gripper: what a new session shows), and the
+// replay frames of a physical action in it (what the server draws for an action's replay).
+//   build/bench/render/bench_render --benchmark_min_time=3
 //
 // Each benchmark also reports the median and 90th percentile of the single iterations it timed
 // (counters median_ms, p90_ms), since the targets are stated as medians and this machine is
@@ -16,12 +18,32 @@
 #include <thread>
 #include <vector>
 
+#include "api/scenario_json.h"
+#include "engine/core/rng.h"
+#include "engine/world/desk/desk_scene.h"
+#include "engine/world/desk/desk_world.h"
 #include "render/renderer.h"
 #include "render/renderer_pool.h"
-#include "tests/render/scenes.h"
 
 namespace rulelab::render {
 namespace {
+
+// The thesis scenario as it starts.
+Scene DeskScene() {
+  const desk::ScenarioDescription d = api::LoadScenario("thesis").value();
+  return desk::BuildScene(d, desk::InitialConfiguration(d));
+}
+
+// The replay frames (about ten per second of the action) of the first random action, seed 1,
+// that moves something for at least 15 frames: a grab or put-on carried out by the physics.
+std::vector<Scene> ActionFrames() {
+  auto world = desk::DeskWorld::Create(api::LoadScenario("thesis").value(), api::DeskVocabulary()).value();
+  Rng rng(1);
+  while (true) {
+    (void)world->Step(world->RandomAction(rng), rng).value();
+    if (world->last_step().performed && world->LastActionFrames().size() >= 15) return world->LastActionFrames();
+  }
+}
 
 Renderer& BenchRenderer() {
   static std::unique_ptr<Renderer> renderer = Renderer::Create().value();
@@ -63,7 +85,7 @@ void TimeFrames(benchmark::State& state, Body body) {
 
 // What a snapshot request costs: the frame and its PNG.
 void BM_RenderPng(benchmark::State& state) {
-  const Scene scene = testing::DeskScene();
+  const Scene scene = DeskScene();
   const RenderOptions o = DeskOptions(scene, int(state.range(0)), int(state.range(1)));
   Renderer& r = BenchRenderer();
   (void)r.Render(scene, o);  // allocate the render targets for this size outside the timing
@@ -80,7 +102,7 @@ BENCHMARK(BM_RenderPng)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kM
 
 // The frame alone (shadow pass, lit pass, resolve, read-back, anchors).
 void BM_Render(benchmark::State& state) {
-  const Scene scene = testing::DeskScene();
+  const Scene scene = DeskScene();
   const RenderOptions o = DeskOptions(scene, int(state.range(0)), int(state.range(1)));
   Renderer& r = BenchRenderer();
   (void)r.Render(scene, o);
@@ -90,38 +112,29 @@ BENCHMARK(BM_Render)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMill
 
 // The PNG encoding alone, of the desk frame.
 void BM_EncodePng(benchmark::State& state) {
-  const Scene scene = testing::DeskScene();
+  const Scene scene = DeskScene();
   const Image image = BenchRenderer().Render(scene, DeskOptions(scene, int(state.range(0)), int(state.range(1)))).value().image;
   TimeFrames(state, [&] { benchmark::DoNotOptimize(EncodePng(image).value().data()); });
 }
 BENCHMARK(BM_EncodePng)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// 20 frames of the desk with a block falling onto it (2 s of settling at 10 frames per second).
-std::vector<Scene> FallingBlockFrames() {
-  std::vector<Scene> frames;
-  for (int k = 0; k < 20; ++k) {
-    Scene s = testing::DeskScene();
-    testing::AddBlock(s, 69, 0.05f, 0.20f, testing::kBlock + 0.2f * float(19 - k) / 19.0f, PaletteColour(6));
-    frames.push_back(std::move(s));
-  }
-  return frames;
-}
-
-// Action replay: those 20 frames at 640x480 through RendererPool::RenderFrames; time per replay.
+// Action replay: those frames at 640x480 through RendererPool::RenderFrames; time per replay.
 void BM_ReplayFrames(benchmark::State& state) {
   std::unique_ptr<RendererPool> pool = RendererPool::Create().value();
-  const std::vector<Scene> frames = FallingBlockFrames();
+  const std::vector<Scene> frames = ActionFrames();
   const RenderOptions o = DeskOptions(frames[0], 640, 480);
   (void)pool->RenderFrames(frames, o);
   TimeFrames(state, [&] { benchmark::DoNotOptimize(pool->RenderFrames(frames, o).value().data()); });
+  state.counters["frames"] = double(frames.size());
 }
 BENCHMARK(BM_ReplayFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Two sessions asking for snapshots at the same time: two threads each render and encode 10 of
-// those frames at 640x480 through one pool of state.range(0) renderers; time per 20 frames.
+// Two sessions asking for snapshots at the same time: two threads each render and encode every
+// other one of those frames at 640x480 through one pool of state.range(0) renderers; time for
+// all of them.
 void BM_ConcurrentSnapshots(benchmark::State& state) {
   std::unique_ptr<RendererPool> pool = RendererPool::Create(int(state.range(0))).value();
-  const std::vector<Scene> frames = FallingBlockFrames();
+  const std::vector<Scene> frames = ActionFrames();
   const RenderOptions o = DeskOptions(frames[0], 640, 480);
   const auto session = [&](size_t first) {
     for (size_t i = first; i < frames.size(); i += 2) benchmark::DoNotOptimize(pool->RenderPng(frames[i], o).value().png.data());

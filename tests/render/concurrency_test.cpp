@@ -31,7 +31,7 @@ std::vector<Job> Jobs() {
   for (auto [scene, preset, w, h] : {std::tuple{testing::TowerScene(), "front", 320, 240},
                                      {testing::BoxesScene(), "top", 400, 300},
                                      {testing::GripperScene(), "side", 256, 256},
-                                     {testing::DeskScene(), "front", 640, 480}}) {
+                                     {testing::ThesisScene(), "front", 640, 480}}) {
     jobs.push_back({scene, With(scene, preset, w, h)});
   }
   return jobs;

@@ -81,7 +81,7 @@ TEST(RendererTest, SizesOutsideTheRangeAreErrorsNamingTheField) {
 
 TEST(RendererTest, RendersTheSmallestAndLargestSizes) {
   Renderer& r = SharedRenderer();
-  const Scene scene = testing::DeskScene();
+  const Scene scene = testing::ThesisScene();
   for (auto [w, h] : {std::pair{64, 64}, {1920, 1080}, {1920, 64}, {64, 1080}}) {
     ASSERT_OK_AND_ASSIGN(const Frame f, r.Render(scene, Options(scene, "front", w, h)));
     EXPECT_EQ(f.image.width, w);
@@ -143,7 +143,7 @@ TEST(RendererTest, EmptySceneShowsGroundAndBackground) {
 
 TEST(RendererTest, SameSceneAndOptionsGiveIdenticalImages) {
   Renderer& r = SharedRenderer();
-  const Scene desk = testing::DeskScene();
+  const Scene desk = testing::ThesisScene();
   const Scene boxes = testing::BoxesScene();
   ASSERT_OK_AND_ASSIGN(const Frame first, r.Render(desk, Options(desk, "front")));
   // Another scene and size in between leave nothing behind.
@@ -201,7 +201,7 @@ TEST(RendererTest, AFloorPartReplacesTheGroundPlane) {
 // ---- Label anchors -------------------------------------------------------------------------
 
 TEST(RendererTest, AnchorsFollowTheSceneObjects) {
-  const Scene scene = testing::DeskScene();
+  const Scene scene = testing::ThesisScene();
   ASSERT_OK_AND_ASSIGN(const Frame f, SharedRenderer().Render(scene, Options(scene, "front")));
   ASSERT_EQ(f.anchors.size(), scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) EXPECT_EQ(f.anchors[i].id, scene.objects[i].id);

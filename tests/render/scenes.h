@@ -1,12 +1,15 @@
-// Desk scenes built by hand from scene.h parts, the way the desk world builds them: shared by
-// the renderer's tests (golden images, anchors, concurrency) and its benchmark, so both draw
-// the same things. Metres, z up, the table top at z = 0.
+// The scenes of the renderer's tests. The golden images (tests/render/golden) are of scenes
+// built by hand from scene.h parts, to cover what the renderer must draw (stacks, turned
+// blocks, open and closed lids, the gripper); the rest of the tests draw the desk world's own
+// scene, as the renderer's benchmark does. Metres, z up, the table top at z = 0.
 #pragma once
 
 #include <cmath>
 #include <string>
 #include <utility>
 
+#include "api/scenario_json.h"
+#include "engine/world/desk/desk_scene.h"
 #include "engine/world/scene.h"
 
 namespace rulelab::render::testing {
@@ -135,21 +138,11 @@ inline Scene GripperScene() {
   return s;
 }
 
-// The benchmark's desk: a table, four blocks (two stacked), three boxes (one open with a block
-// in it), a ball and the gripper.
-inline Scene DeskScene() {
-  Scene s;
-  AddTable(s, 60);
-  AddBlock(s, 61, -0.35f, -0.10f, 0.0f, PaletteColour(0));
-  AddBlock(s, 62, -0.35f, -0.10f, kBlock, PaletteColour(1), 10);
-  AddBlock(s, 63, 0.05f, 0.20f, 0.0f, PaletteColour(2), 30);
-  AddBox(s, 64, -0.10f, 0.05f, PaletteColour(4), 100);
-  AddBlock(s, 65, -0.10f, 0.05f, kBoxWall, PaletteColour(5));
-  AddBox(s, 66, 0.20f, -0.05f, PaletteColour(6), 0);
-  AddBox(s, 67, 0.40f, 0.20f, PaletteColour(3), 0);
-  AddBall(s, 68, 0.30f, -0.25f, 0.0f, PaletteColour(1));
-  AddGripper(s, 0.0f, -0.20f, 0.25f, kBlock + 0.02f);
-  return s;
+// The desk world's own scene (engine/world/desk/desk_scene.h) of the thesis scenario as it
+// starts: what a new session shows, and what the renderer's benchmark draws.
+inline Scene ThesisScene() {
+  const desk::ScenarioDescription d = api::LoadScenario("thesis").value();
+  return desk::BuildScene(d, desk::InitialConfiguration(d));
 }
 
 }  // namespace rulelab::render::testing
