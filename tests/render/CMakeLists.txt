@@ -8,7 +8,7 @@ add_executable(rulelab_render_tests
   concurrency_test.cpp
 )
 target_include_directories(rulelab_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(rulelab_render_tests PRIVATE rulelab_render rulelab_api rulelab_desk GTest::gtest_main)
+target_link_libraries(rulelab_render_tests PRIVATE rulelab_render rulelab_api rulelab_desk Eigen3::Eigen GTest::gtest_main)
 target_compile_definitions(rulelab_render_tests PRIVATE
   RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RULELAB_RENDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
