@@ -3,9 +3,9 @@
 set(data ${PROJECT_SOURCE_DIR}/data/libprada)
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# rulelab_cli_test(NAME <name> EXIT <code> MATCH <regex> [STREAM stderr] ARGS <arg>...)
+# rulelab_cli_test(NAME <name> EXIT <code> MATCH <regex> [STREAM stderr] [ENV <var=value>...] ARGS <arg>...)
 function(rulelab_cli_test)
-  cmake_parse_arguments(T "" "NAME;EXIT;MATCH;STREAM" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;EXIT;MATCH;STREAM" "ARGS;ENV" ${ARGN})
   if(NOT T_STREAM)
     set(T_STREAM stdout)
   endif()
@@ -14,7 +14,7 @@ function(rulelab_cli_test)
            COMMAND ${CMAKE_COMMAND} -DRULELAB=$<TARGET_FILE:rulelab> "-DARGS=${joined}" -DEXPECT_EXIT=${T_EXIT}
                    "-DEXPECT_OUTPUT=${T_MATCH}" -DEXPECT_STREAM=${T_STREAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   # `rulelab render` creates an OSMesa context; OSMesa's own leaks are suppressed (tests/lsan.supp).
-  set_tests_properties(cli.${T_NAME} PROPERTIES ENVIRONMENT "${RULELAB_LSAN_ENVIRONMENT}")
+  set_tests_properties(cli.${T_NAME} PROPERTIES ENVIRONMENT "${RULELAB_LSAN_ENVIRONMENT};${T_ENV}")
 endfunction()
 
 rulelab_cli_test(NAME score_desktop_json EXIT 0
@@ -67,3 +67,34 @@ rulelab_cli_test(NAME render_unknown_scenario EXIT 2 STREAM stderr
 rulelab_cli_test(NAME experiment_bad_setting EXIT 2 STREAM stderr
   MATCH "unknown setting 'batch\\+fuzzy'"
   ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --settings batch+fuzzy --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
+
+# The modules (docs/architecture.md, "Modules"): which commands load which libraries, and a clear
+# error when a module is missing or is not the one asked for.
+add_test(NAME cli.loaded_libraries COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/loaded_libraries_test.py)
+set_tests_properties(cli.loaded_libraries PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 120)
+rulelab_cli_test(NAME render_module_missing EXIT 1 STREAM stderr
+  MATCH "the renderer module '/nonexistent/librulelab_render\\.so' cannot be loaded \\(.*No such file.*RULELAB_RENDER_MODULE"
+  ENV RULELAB_RENDER_MODULE=/nonexistent/librulelab_render.so
+  ARGS render --scenario thesis --width 64 --height 64 --out ${CMAKE_CURRENT_BINARY_DIR}/missing.png)
+rulelab_cli_test(NAME render_module_without_entry_point EXIT 1 STREAM stderr
+  MATCH "the renderer module has no entry point rulelab_render_module_create_pool"
+  ENV RULELAB_RENDER_MODULE=$<TARGET_FILE:rulelab_server_module>
+  ARGS render --scenario thesis --width 64 --height 64 --out ${CMAKE_CURRENT_BINARY_DIR}/missing.png)
+rulelab_cli_test(NAME serve_module_missing EXIT 1 STREAM stderr
+  MATCH "the server module '/nonexistent/librulelab_server\\.so' cannot be loaded.*RULELAB_SERVER_MODULE"
+  ENV RULELAB_SERVER_MODULE=/nonexistent/librulelab_server.so
+  ARGS serve --routes)
+# (exit code 2: `render` makes its world while reading --scenario, and reports what fails there
+# as bad input.)
+rulelab_cli_test(NAME desk_physics_module_missing EXIT 2 STREAM stderr
+  MATCH "the desk physics module '/nonexistent/librulelab_desk_physics\\.so' cannot be loaded.*RULELAB_DESK_PHYSICS_MODULE"
+  ENV RULELAB_DESK_PHYSICS_MODULE=/nonexistent/librulelab_desk_physics.so
+  ARGS render --scenario thesis --width 64 --height 64 --out ${CMAKE_CURRENT_BINARY_DIR}/missing.png)
+if(TARGET rulelab_core_layer_check)
+  rulelab_cli_test(NAME render_module_not_a_module EXIT 1 STREAM stderr
+    MATCH "is not a rulelab module \\(it has no rulelab_module_build\\)"
+    ENV RULELAB_RENDER_MODULE=$<TARGET_FILE:rulelab_core_layer_check>
+    ARGS render --scenario thesis --width 64 --height 64 --out ${CMAKE_CURRENT_BINARY_DIR}/missing.png)
+endif()
