@@ -492,8 +492,8 @@ class FuzzTest(ServerTest):
     def test_a_thousand_malformed_requests(self):
         rng = random.Random(1)
         sid = self.create()
-        self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 10}, expect=202)
-        time.sleep(1)
+        _, job = self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 10}, expect=202)
+        self.server.wait_job(job["job"]["id"])  # a fixed wait raced the job on a busy machine
         def snapshot():
             return [self.server.request("GET", f"/api/v1/sessions/{sid}/{r}")[2] for r in ("history", "rules", "state")]
         before = snapshot()
