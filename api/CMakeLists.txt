@@ -10,4 +10,4 @@ add_library(rulelab_api
   base64.cpp
   scenario_json.cpp
 )
-target_link_libraries(rulelab_api PUBLIC rulelab_engine rulelab_desk rulelab_worlds nlohmann_json::nlohmann_json)
+rulelab_layer(rulelab_api USES rulelab_engine rulelab_desk rulelab_worlds nlohmann_json::nlohmann_json)

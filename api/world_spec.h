@@ -1,6 +1,6 @@
-// The typed world description (engine/world/world_spec.h) from what clients give: a command
+// The typed world description (engine/worlds/world_spec.h) from what clients give: a command
 // line's world string or a request's world. Both then go through the one MakeWorldFactory
-// (engine/world/world_factory.h). These live in api/ because a desk scenario may be a JSON file.
+// (engine/worlds/world_factory.h). These live in api/ because a desk scenario may be a JSON file.
 //
 // World strings, as the CLI takes them:
 //   rules:<symbols>,<rules>,<state>   the rules world of a true rule set (rules_world.h)
@@ -15,7 +15,7 @@
 #include <string>
 
 #include "api/session_json.h"
-#include "engine/world/world_spec.h"
+#include "engine/worlds/world_spec.h"
 
 namespace rulelab::api {
 

@@ -12,7 +12,7 @@
 #include "api/world_spec.h"
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 namespace rulelab::cli {
 

@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "api/world_spec.h"
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 namespace rulelab::server {
 

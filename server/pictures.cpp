@@ -1,7 +1,7 @@
 #include "server/pictures.h"
 
 #include "api/server_json.h"
-#include "render/renderer_pool.h"
+#include "render/module.h"
 
 namespace rulelab::server {
 
@@ -40,7 +40,7 @@ Result<render::RendererPool*> Pictures::Renderers() {
     // One renderer: on 2 cores two are no faster in all, and with two drawing at once llvmpipe
     // (Mesa 22.3.6) crashed under the load benchmark (docs/renderer.md). Rendering is work,
     // below the HTTP threads' priority: nice 5, which llvmpipe's own threads inherit.
-    auto pool = render::RendererPool::Create(1, 5);
+    auto pool = render::LoadRendererPool(1, 5);  // the renderer module, opened at the first picture
     if (!pool.ok()) return Error::Internal("the renderer could not start: " + pool.error().message());
     renderers_ = std::move(pool).value();
   }

@@ -7,7 +7,7 @@
 #include "api/world_spec.h"
 #include "engine/experiment/experiment.h"
 #include "engine/formats/prada_experiences.h"
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 namespace rulelab::server {
 

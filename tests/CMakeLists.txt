@@ -35,7 +35,8 @@ add_executable(rulelab_api_tests
   api/world_spec_test.cpp
 )
 target_include_directories(rulelab_api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rulelab_api_tests PRIVATE rulelab_api rulelab_engine GTest::gtest_main)
+# The world-spec tests make desk worlds: Bullet is linked in, as in the desk world's own tests.
+target_link_libraries(rulelab_api_tests PRIVATE rulelab_api rulelab_desk_physics rulelab_engine GTest::gtest_main)
 target_compile_definitions(rulelab_api_tests PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rulelab_api_tests DISCOVERY_TIMEOUT 60)
 
@@ -60,7 +61,7 @@ gtest_discover_tests(rulelab_learn_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)
 
 # Test folders of their own (each defines its executables when its subject exists).
-foreach(dir engine/world/desk render server web)
+foreach(dir layers engine/world/desk render server web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

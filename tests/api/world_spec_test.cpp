@@ -7,7 +7,7 @@
 
 #include "engine/formats/prada_text.h"
 #include "engine/world/desk/builtins.h"
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 #include "test_support.h"
 
 namespace rulelab::api {

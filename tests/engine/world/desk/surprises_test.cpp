@@ -5,7 +5,7 @@
 
 #include "desk_test_support.h"
 #include "engine/experiment/experiment.h"
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 namespace rulelab::desk {
 namespace {

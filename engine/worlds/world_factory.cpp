@@ -1,4 +1,4 @@
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 #include "engine/world/desk/builtins.h"
 #include "engine/world/desk/desk_world.h"

@@ -1,6 +1,6 @@
-// MakeWorldFactory (engine/world/world_factory.h): every kind of world description, the fresh
+// MakeWorldFactory (engine/worlds/world_factory.h): every kind of world description, the fresh
 // worlds its factory makes, and the errors that make nothing.
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 #include <gtest/gtest.h>
 

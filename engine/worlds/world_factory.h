@@ -1,13 +1,13 @@
 // The one function that turns a world description (world_spec.h) into worlds: sessions,
 // experiments and the command line all make their worlds here.
 //
-// It lives in a library of its own (rulelab_worlds, engine/CMakeLists.txt) because it knows
+// It lives in a folder and library of its own (engine/worlds, rulelab_worlds) because it knows
 // every kind of world: it links the rules world and the Bullet desk world.
 #pragma once
 
 #include "engine/core/result.h"
 #include "engine/world/world.h"
-#include "engine/world/world_spec.h"
+#include "engine/worlds/world_spec.h"
 
 namespace rulelab {
 
