@@ -12,7 +12,7 @@ add_executable(long_run long_run.cpp)
 target_link_libraries(long_run PRIVATE rulelab_engine)
 
 # Benchmarks of the desk world and the renderer, when they exist.
-foreach(dir desk render server)
+foreach(dir desk render server plan)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -14,5 +14,7 @@ void AddExperimentCommand(CLI::App& app);
 void AddWorldCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddPlanCommand(CLI::App& app);
+void AddSolveCommand(CLI::App& app);
 
 }  // namespace rulelab::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   rulelab::cli::AddWorldCommand(app);
   rulelab::cli::AddServeCommand(app);
   rulelab::cli::AddRenderCommand(app);
+  rulelab::cli::AddPlanCommand(app);
+  rulelab::cli::AddSolveCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -34,3 +34,4 @@ target_link_libraries(rulelab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVA
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world/desk/CMakeLists.txt)
   add_subdirectory(world/desk)
 endif()
+add_subdirectory(plan)

@@ -1,0 +1,151 @@
+#include "engine/plan/agent.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rulelab::plan {
+
+namespace {
+
+// Seeds per episode: the shuffle walk, the task draw, the acting and the planning.
+enum Stream : uint64_t { kWalk = 1, kTask = 2, kAct = 3, kPlan = 4 };
+uint64_t EpisodeSeed(uint64_t seed, int episode, Stream s) {
+  return MixSeed(seed, static_cast<uint64_t>(episode) * 8 + s);
+}
+
+}  // namespace
+
+Status ValidateParameters(const AgentParameters& p) {
+  if (p.max_steps < 1 || p.max_steps > 1000000) return Error::InvalidArgument("max_steps must be in [1, 1000000]", "max_steps");
+  if (!(p.epsilon >= 0 && p.epsilon <= 1)) return Error::InvalidArgument("epsilon must be in [0, 1]", "epsilon");
+  if (p.random_steps < 0) return Error::InvalidArgument("random_steps must be non-negative", "random_steps");
+  if (p.reset_walk < 0 || p.reset_walk > 100000) return Error::InvalidArgument("reset_walk must be in [0, 100000]", "reset_walk");
+  if (p.reset_attempts < 1 || p.reset_attempts > 1000) {
+    return Error::InvalidArgument("reset_attempts must be in [1, 1000]", "reset_attempts");
+  }
+  return Status::Ok();
+}
+
+const char* DecisionKindName(DecisionKind k) {
+  switch (k) {
+    case DecisionKind::kPlanned: return "planned";
+    case DecisionKind::kExplore: return "explore";
+    case DecisionKind::kNoPlan: return "no-plan";
+  }
+  return "?";
+}
+
+Agent::Agent(MakeWorld make_world, const TaskGenerator& tasks, Planner& planner, learn::Learner* learner,
+             AgentParameters params)
+    : make_world_(std::move(make_world)), tasks_(&tasks), planner_(&planner), learner_(learner), params_(params) {}
+
+Status Agent::BeginEpisode() {
+  const int index = next_episode_++;
+  Error last = Error::Internal("no attempt");
+  for (int attempt = 0; attempt < params_.reset_attempts; ++attempt) {
+    RULELAB_ASSIGN_OR_RETURN(world_, make_world_());
+    Rng walk(MixSeed(EpisodeSeed(params_.seed, index, kWalk), static_cast<uint64_t>(attempt)));
+    for (int i = 0; i < params_.reset_walk; ++i) {
+      RULELAB_RETURN_IF_ERROR(world_->Step(world_->RandomAction(walk), walk));
+    }
+    Rng task_rng(MixSeed(EpisodeSeed(params_.seed, index, kTask), static_cast<uint64_t>(attempt)));
+    auto task = tasks_->Draw(world_->vocabulary(), world_->state(), task_rng);
+    if (task.ok()) {
+      task_ = std::move(task).value();
+      episode_ = EpisodeRecord();
+      episode_.index = index;
+      episode_.task = task_.name;
+      act_rng_ = Rng(EpisodeSeed(params_.seed, index, kAct));
+      hint_.clear();
+      running_ = true;
+      return Status::Ok();
+    }
+    last = task.error();
+  }
+  return last.WithContext("episode " + std::to_string(index) + ": no task after " +
+                          std::to_string(params_.reset_attempts) + " shuffles");
+}
+
+Result<StepRecord> Agent::Step() {
+  if (!running_) RULELAB_RETURN_IF_ERROR(BeginEpisode());
+  StepRecord r;
+  r.episode = episode_.index;
+  r.step = episode_.steps + 1;
+  const bool explore = steps_taken_ < static_cast<uint64_t>(params_.random_steps) ||
+                       (params_.epsilon > 0 && act_rng_.Bernoulli(params_.epsilon));
+  bool have_action = false;
+  if (!explore) {
+    const uint64_t seed = MixSeed(EpisodeSeed(params_.seed, episode_.index, kPlan), static_cast<uint64_t>(r.step));
+    RULELAB_ASSIGN_OR_RETURN(PlanResult plan, planner_->Plan(world_->state(), task_, seed, hint_));
+    r.plan_seconds = plan.stats.seconds;
+    r.value = plan.value;
+    r.reason = plan.reason;
+    r.plan = plan.plan;
+    episode_.plan_seconds.push_back(plan.stats.seconds);
+    if (plan.action) {
+      r.action = *plan.action;
+      r.decision = DecisionKind::kPlanned;
+      have_action = true;
+    }
+  }
+  hint_.clear();
+  if (have_action) {
+    hint_.assign(r.plan.begin() + 1, r.plan.end());
+  } else {
+    r.decision = explore ? DecisionKind::kExplore : DecisionKind::kNoPlan;
+    r.action = world_->RandomAction(act_rng_);
+  }
+  RULELAB_ASSIGN_OR_RETURN(r.experience, world_->Step(r.action, act_rng_));
+  ++steps_taken_;
+  if (learner_) {
+    RULELAB_RETURN_IF_ERROR(learner_->Update(r.experience));
+    planner_->SetRules(learner_->rules());
+  }
+  RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(world_->vocabulary(), world_->state()));
+  r.done = Satisfied(facts, task_);
+  ++episode_.steps;
+  episode_.actions.push_back(r.action);
+  episode_.decisions.push_back(r.decision);
+  if (r.done || episode_.steps >= params_.max_steps) {
+    r.episode_over = true;
+    episode_.success = r.done;
+    episode_.over = true;
+    finished_.push_back(episode_);
+    running_ = false;
+  }
+  return r;
+}
+
+Result<EpisodeRecord> Agent::RunEpisode() {
+  while (true) {
+    RULELAB_ASSIGN_OR_RETURN(StepRecord r, Step());
+    if (r.episode_over) return finished_.back();
+  }
+}
+
+SolveSummary Summarize(const std::vector<EpisodeRecord>& episodes) {
+  SolveSummary s;
+  s.episodes = static_cast<int>(episodes.size());
+  std::vector<double> ms;
+  double steps = 0;
+  for (const EpisodeRecord& e : episodes) {
+    s.successes += e.success ? 1 : 0;
+    steps += e.steps;
+    for (double t : e.plan_seconds) ms.push_back(t * 1e3);
+  }
+  if (s.episodes > 0) {
+    s.success_rate = static_cast<double>(s.successes) / s.episodes;
+    s.mean_steps = steps / s.episodes;
+  }
+  s.decisions = ms.size();
+  if (!ms.empty()) {
+    std::sort(ms.begin(), ms.end());
+    // Nearest rank: the smallest value with at least q of the values at or below it.
+    auto rank = [&](double q) { return ms[static_cast<size_t>(std::max(1.0, std::ceil(q * ms.size()))) - 1]; };
+    s.plan_ms_median = rank(0.5);
+    s.plan_ms_p90 = rank(0.9);
+  }
+  return s;
+}
+
+}  // namespace rulelab::plan

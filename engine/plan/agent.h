@@ -1,0 +1,132 @@
+// The agent loop (issue 12, item 3): plan → act in the world → the experience goes to the
+// learner → replan, in episodes.
+//
+// An episode: a fresh world (the factory's initial state), shuffled into a random
+// configuration by `reset_walk` random actions, then a task drawn for that state; the agent
+// then acts until the task is done or `max_steps` actions were taken. Each step:
+//   1. decide: act at random during the agent's first `random_steps` steps (over its whole life,
+//      not per episode), with probability `epsilon` afterwards, and whenever the planner has no
+//      action to offer; otherwise take the planner's action;
+//   2. act: World::Step;
+//   3. learn (when a learner is given): Learner::Update with the experience, and the planner
+//      gets the learner's new rules.
+// The shuffle walk's experiences are not learned from: they set the scene.
+//
+// Determinism: every random choice comes from generators seeded from `seed` and the episode
+// index (walk, task, acting) or the step (planning), so an episode's instance (configuration and
+// task) depends only on the seed and its index — the same 100 instances for the true and a
+// learned model — and a whole run repeats bit for bit (planning budgets in samples).
+//
+// Made for step-by-step use (a server session calls Step), for whole episodes (RunEpisode) and
+// for batches (the CLI's solve). Not thread-safe.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/learn/learner.h"
+#include "engine/plan/planner.h"
+#include "engine/plan/task_generators.h"
+#include "engine/world/world.h"
+
+namespace rulelab::plan {
+
+// Makes a world in its initial state (engine/experiment's WorldFactory has the same shape).
+using MakeWorld = std::function<Result<std::unique_ptr<World>>()>;
+
+struct AgentParameters {
+  int max_steps = 20;       // actions per episode
+  double epsilon = 0;       // share of random actions once planning has begun
+  int random_steps = 0;     // the agent's first steps, all random (exploration before planning)
+  int reset_walk = 20;      // random actions that shuffle the initial state into an episode's start
+  int reset_attempts = 10;  // fresh shuffles tried until a task can be drawn
+  uint64_t seed = 1;
+};
+Status ValidateParameters(const AgentParameters& p);
+
+enum class DecisionKind : uint8_t {
+  kPlanned,    // the planner's action
+  kExplore,    // random: within random_steps, or by epsilon
+  kNoPlan,     // random, because the planner had no action (see StepRecord::reason)
+};
+const char* DecisionKindName(DecisionKind k);  // "planned", "explore", "no-plan"
+
+struct StepRecord {
+  int episode = 0;
+  int step = 0;  // 1-based within the episode
+  DecisionKind decision = DecisionKind::kPlanned;
+  GroundAtom action;
+  std::vector<GroundAtom> plan;  // the planner's sequence (empty for random steps)
+  double value = 0;              // the planner's value estimate
+  double plan_seconds = 0;       // time of the planner call (0 when it was not called)
+  std::string reason;            // why the planner had no action
+  Experience experience;
+  bool done = false;             // the task is done after this step
+  bool episode_over = false;     // done, or the step limit reached
+};
+
+struct EpisodeRecord {
+  int index = 0;
+  std::string task;  // FormatTask of the drawn task, with the generator's spec
+  int steps = 0;
+  bool success = false;
+  bool over = false;
+  std::vector<GroundAtom> actions;
+  std::vector<DecisionKind> decisions;
+  std::vector<double> plan_seconds;  // per planner call
+};
+
+class Agent {
+ public:
+  // `learner` may be null (no learning; the planner keeps its rules). REQUIRES: tasks, planner
+  // and learner outlive the agent; the learner's vocabulary is the worlds'.
+  Agent(MakeWorld make_world, const TaskGenerator& tasks, Planner& planner, learn::Learner* learner,
+        AgentParameters params);
+
+  // One step, starting the next episode first when none is running.
+  Result<StepRecord> Step();
+  // Steps until the current (or next) episode is over; returns its record.
+  Result<EpisodeRecord> RunEpisode();
+
+  // The running episode (nullptr before the first Step) and those finished, in order.
+  const EpisodeRecord* current() const { return running_ ? &episode_ : nullptr; }
+  const std::vector<EpisodeRecord>& finished() const { return finished_; }
+  const World* world() const { return world_.get(); }
+  const Task* task() const { return running_ ? &task_ : nullptr; }
+  uint64_t steps_taken() const { return steps_taken_; }
+
+ private:
+  Status BeginEpisode();
+
+  MakeWorld make_world_;
+  const TaskGenerator* tasks_;
+  Planner* planner_;
+  learn::Learner* learner_;
+  AgentParameters params_;
+  std::unique_ptr<World> world_;
+  Task task_;
+  EpisodeRecord episode_;
+  bool running_ = false;
+  int next_episode_ = 0;
+  uint64_t steps_taken_ = 0;
+  Rng act_rng_;
+  std::vector<GroundAtom> hint_;  // the rest of the last plan, if its first action was taken
+  std::vector<EpisodeRecord> finished_;
+};
+
+// The figures `rulelab solve` reports.
+struct SolveSummary {
+  int episodes = 0;
+  int successes = 0;
+  double success_rate = 0;
+  double mean_steps = 0;     // over all episodes (a failed one counts its max_steps)
+  size_t decisions = 0;      // planner calls
+  double plan_ms_median = 0; // per planner call
+  double plan_ms_p90 = 0;
+};
+SolveSummary Summarize(const std::vector<EpisodeRecord>& episodes);
+
+}  // namespace rulelab::plan

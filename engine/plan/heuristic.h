@@ -1,0 +1,53 @@
+// The additive heuristic h_add (Bonet & Geffner 2001, "Planning as heuristic search") on the
+// ground rules: how many actions the goal is from a state when every non-noise outcome is an
+// action of its own and nothing is ever undone (delete relaxation). PRADA uses it to choose
+// among sampled sequences when none reaches the goal within the horizon (prada.h), so that an
+// agent whose goal lies beyond the horizon still moves towards it.
+//
+// Costs are kept for both values of every atom (0 for the value it has), then relaxed to a
+// fixed point: a ground rule costs the sum of its context literals' costs, and each outcome
+// gives the atoms it sets that cost plus one. Derived literals cost what their definitions
+// need: All — the sum over assignments of the body's costs (falsified: the cheapest literal to
+// falsify), Exists — the cheapest assignment (falsified: a sum). Closures, counts and
+// functions are 0 when they already hold as wanted, else 1; comparisons are free. The estimate
+// of a task is the sum over its literals (kMaximize: 0).
+#pragma once
+
+#include <vector>
+
+#include "engine/plan/belief.h"
+#include "engine/plan/compiled_body.h"
+
+namespace rulelab::plan {
+
+class AdditiveHeuristic {
+ public:
+  AdditiveHeuristic(const GroundModel& m, const Task& task);
+
+  // h_add of the most likely state of `b` (atoms with a marginal of at least ½); a goal no
+  // relaxed plan reaches gets kUnreachable. Thread-safe.
+  double Estimate(const Belief& b) const;
+
+  static constexpr double kUnreachable = 1e9;
+
+ private:
+  struct Costs {
+    std::vector<double> when_true, when_false;  // per flat index
+  };
+  double LiteralCost(const Costs& c, uint32_t index, bool positive) const {
+    return positive ? c.when_true[index] : c.when_false[index];
+  }
+  void DeriveCosts(Costs& c) const;
+  void DeriveConjunction(const CompiledBody& body, Costs& c) const;
+
+  const GroundModel* m_;
+  Task task_;
+  std::vector<CompiledBody> bodies_;  // needed conjunctions, in derivation order
+  struct Wanted {
+    uint32_t index;
+    bool positive;
+  };
+  std::vector<Wanted> goal_;
+};
+
+}  // namespace rulelab::plan

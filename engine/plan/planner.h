@@ -1,0 +1,107 @@
+// Planners over NID rules (issue 12, item 2): the interface sessions, experiments and the CLI
+// call, its parameters as a plain struct with documented defaults, and its result.
+//
+//   auto planner = MakePlanner(vocabulary, rules, params);   // prada, a-prada or uct
+//   Result<PlanResult> r = planner->Plan(state, task, seed);  // one decision
+//   planner->SetRules(learner.rules());                       // after learning
+//
+// Determinism: with a budget in samples the result is a function of (rules, state, task,
+// parameters, seed), bit for bit, whatever the number of threads (each sample draws from its
+// own generator, seeded from the seed and the sample's index, and results are reduced in index
+// order). A budget in milliseconds stops after however many samples fit: not deterministic.
+// A Planner is not thread-safe (it runs its own threads inside Plan); one per session.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/logic/rule.h"
+#include "engine/plan/task.h"
+
+namespace rulelab::plan {
+
+enum class PlannerKind : uint8_t { kPrada, kAPrada, kUct };
+const char* PlannerKindName(PlannerKind kind);  // "prada", "a-prada", "uct"
+std::optional<PlannerKind> ParsePlannerKind(const std::string& name);
+
+struct PlannerParameters {
+  PlannerKind kind = PlannerKind::kPrada;
+  int horizon = 4;         // actions looked ahead
+  double discount = 0.95;  // of rewards per step
+  int samples = 500;       // PRADA: action sequences; UCT: episodes (libPRADA's num_samples / numEpisodes)
+  double budget_ms = 0;    // > 0: plan for this long instead of `samples` (not deterministic)
+  int threads = 1;         // PRADA: sequences evaluated in parallel (results do not depend on it)
+
+  // PRADA / A-PRADA (Lang & Toussaint 2010, §4).
+  double min_rule_probability = 0.03;  // rule probabilities below count as 0 (libPRADA's RULE_MIN_PROB)
+  // Sampling weight of an action whose rules can make a goal literal true within the steps
+  // left (goal regression over the ground rules, relevance.h): × (1 + boost · 2^(1 − level)).
+  // 0 samples as libPRADA does: in proportion to how likely the action's rules apply.
+  double relevance_boost = 8;
+  // A goal sequence counts only when P(goal) exceeds this at some step (libPRADA's
+  // threshold_reward): less is as good as noise.
+  double min_goal_probability = 0.05;
+  // When no sequence counts, follow the one whose last belief is closest to the goal by the
+  // additive heuristic (heuristic.h); false: no action.
+  bool heuristic_fallback = true;
+  // When no sequence counts, sample again with twice the horizon, up to this many actions
+  // (0: never), before falling back.
+  int max_horizon = 0;
+
+  // UCT (Kocsis & Szepesvári 2006, as libPRADA's NID_UCT).
+  double uct_c = 1.0;           // exploration constant of UCB1
+  double noise_penalty = 0.75;  // value factor after a noise outcome (libPRADA's noise_scaling_factor)
+};
+
+// Fails naming the parameter that is out of range.
+Status ValidateParameters(const PlannerParameters& p);
+
+struct PlanStatistics {
+  int samples = 0;            // sequences (PRADA) or episodes (UCT) evaluated
+  int horizon = 0;            // the horizon of the last round (max_horizon may have raised it)
+  size_t ground_actions = 0;  // ground actions with at least one ground rule
+  size_t ground_rules = 0;
+  bool grounding_cached = false;
+  double grounding_seconds = 0;
+  double seconds = 0;         // the whole decision
+};
+
+struct PlanResult {
+  std::optional<GroundAtom> action;  // the first action of `plan`; none when nothing applies
+  std::vector<GroundAtom> plan;      // the best action sequence found
+  // The planner's estimate of Σ_t γ^t R_t over the plan (PRADA: on beliefs, libPRADA's value;
+  // UCT: the root action's mean return).
+  double value = 0;
+  // The planner's estimate of P(goal holds) after the plan (PRADA: product of marginals).
+  double goal_probability = 0;
+  std::string reason;  // why there is no action, or why the plan has value 0
+  PlanStatistics stats;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  // Replaces the rules; the next Plan grounds them anew.
+  virtual void SetRules(const RuleSet& rules) = 0;
+  // One decision for `task` in `state`. Fails only on a state that does not fit the vocabulary
+  // or is too large to ground; "no applicable action" is a result (action empty, reason set).
+  // `hint`: what is left of the previous decision's plan; PRADA tries it (and it without its
+  // first or second action, as libPRADA does) among its samples, so that an agent keeps to a
+  // plan unless a better one turns up. UCT ignores it.
+  virtual Result<PlanResult> Plan(const State& state, const Task& task, uint64_t seed,
+                                  const std::vector<GroundAtom>& hint) = 0;
+  Result<PlanResult> Plan(const State& state, const Task& task, uint64_t seed) { return Plan(state, task, seed, {}); }
+  virtual const PlannerParameters& parameters() const = 0;
+};
+
+// REQUIRES: ValidateParameters(p).ok(); the vocabulary outlives the planner.
+std::unique_ptr<Planner> MakePlanner(const Vocabulary& v, const RuleSet& rules, const PlannerParameters& p);
+
+// A seed for sub-task `index` of seed `seed` (splitmix64 of both): per-sample generators,
+// per-episode and per-decision seeds.
+uint64_t MixSeed(uint64_t seed, uint64_t index);
+
+}  // namespace rulelab::plan

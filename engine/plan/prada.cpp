@@ -1,0 +1,317 @@
+#include "engine/plan/prada.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/core/rng.h"
+#include "engine/plan/heuristic.h"
+#include "engine/plan/parallel.h"
+#include "engine/plan/relevance.h"
+
+namespace rulelab::plan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Sequence {
+  std::vector<int> actions;
+  double value = -std::numeric_limits<double>::infinity();
+  double goal_probability = 0;  // P(goal) in the last belief
+  double max_goal = 0;          // the largest P(goal) at any step
+  Belief leaf;                  // the last belief, when the heuristic may be needed
+};
+
+// What every sample of one decision shares: the belief at t = 0 and the rule probabilities
+// and sampling weights there (the same for every sample).
+struct Start {
+  Belief belief;
+  double reward = 0;
+  std::vector<std::vector<double>> apply;  // per action
+};
+
+double ManipulatingWeight(const GroundModel& m, int a, const std::vector<double>& apply) {
+  const GroundAction& action = m.actions()[static_cast<size_t>(a)];
+  double w = 0;
+  for (size_t i = 0; i < action.ground_rules.size(); ++i) {
+    if (m.rules()[action.ground_rules[i]].manipulating) w += apply[i];
+  }
+  return w;
+}
+
+// One thread's scratch space for sampling sequences.
+class Sampler {
+ public:
+  Sampler(const BeliefProgram& program, const Start& start, const std::vector<int>& levels,
+          const PlannerParameters& p, int horizon)
+      : program_(program), m_(program.model()), start_(start), levels_(levels), p_(p), horizon_(horizon) {
+    apply_.resize(m_.actions().size());
+    weights_.resize(m_.actions().size());
+  }
+
+  // A sequence that starts with `fixed` (as long as its actions apply) and is sampled on.
+  Sequence Run(Rng& rng, const std::vector<int>& fixed) {
+    Sequence s;
+    b_ = start_.belief;
+    double value = start_.reward, discount = 1;
+    bool following = true;
+    for (int t = 0; t < horizon_; ++t) {
+      double total = 0;
+      for (size_t a = 0; a < m_.actions().size(); ++a) {
+        const std::vector<double>& apply = t == 0 ? start_.apply[a] : Compute(static_cast<int>(a));
+        double w = ManipulatingWeight(m_, static_cast<int>(a), apply);
+        const int level = levels_.empty() ? 0 : levels_[a];
+        if (w > 0 && level >= 1 && level <= horizon_ - t) w *= 1 + p_.relevance_boost * std::ldexp(1.0, 1 - level);
+        weights_[a] = w;
+        total += w;
+      }
+      if (total <= 0) break;  // no action applies any more
+      size_t chosen = 0;
+      if (static_cast<size_t>(t) < fixed.size() && following && weights_[static_cast<size_t>(fixed[static_cast<size_t>(t)])] > 0) {
+        chosen = static_cast<size_t>(fixed[static_cast<size_t>(t)]);
+      } else {
+        following = false;
+        const double u = rng.Uniform() * total;
+        for (double acc = 0; chosen + 1 < weights_.size(); ++chosen) {
+          acc += weights_[chosen];
+          if (u < acc && weights_[chosen] > 0) break;
+        }
+        while (weights_[chosen] <= 0) --chosen;  // u rounded onto the end
+      }
+      const std::vector<double>& apply = t == 0 ? start_.apply[chosen] : apply_[chosen];
+      Propagate(m_, static_cast<int>(chosen), apply, b_, next_);
+      program_.Derive(next_);
+      b_.swap(next_);
+      discount *= p_.discount;
+      value += discount * program_.Reward(b_);
+      s.max_goal = std::max(s.max_goal, program_.GoalProbability(b_));
+      s.actions.push_back(static_cast<int>(chosen));
+    }
+    s.value = value;
+    s.goal_probability = program_.GoalProbability(b_);
+    if (p_.heuristic_fallback) s.leaf = b_;
+    return s;
+  }
+
+ private:
+  const std::vector<double>& Compute(int a) {
+    RuleProbabilities(m_, a, b_, p_.min_rule_probability, apply_[static_cast<size_t>(a)]);
+    return apply_[static_cast<size_t>(a)];
+  }
+
+  const BeliefProgram& program_;
+  const GroundModel& m_;
+  const Start& start_;
+  const std::vector<int>& levels_;
+  const PlannerParameters& p_;
+  int horizon_;
+  Belief b_, next_;
+  std::vector<std::vector<double>> apply_;
+  std::vector<double> weights_;
+};
+
+// Samples until the budget is spent; samples[i] is sample i, whatever thread drew it.
+// Sample i < fixed.size() starts with fixed[i].
+std::vector<Sequence> SampleSequences(const BeliefProgram& program, const Start& start, const std::vector<int>& levels,
+                                      const std::vector<std::vector<int>>& fixed, const PlannerParameters& p,
+                                      int horizon, uint64_t seed) {
+  static const std::vector<int> kNone;
+  std::vector<Sequence> samples;
+  const auto t0 = Clock::now();
+  const int threads = std::max(1, p.threads);
+  const bool timed = p.budget_ms > 0;
+  const int batch = timed ? std::max(16, 8 * threads) : p.samples;
+  std::vector<Sampler> samplers;
+  for (int w = 0; w < threads; ++w) samplers.emplace_back(program, start, levels, p, horizon);
+  while (true) {
+    const size_t first = samples.size();
+    samples.resize(first + static_cast<size_t>(batch));
+    ParallelFor(batch, threads, [&](int begin, int end, int worker) {
+      for (int i = begin; i < end; ++i) {
+        const uint64_t index = first + static_cast<uint64_t>(i);
+        Rng rng(MixSeed(seed, index));
+        samples[index] = samplers[static_cast<size_t>(worker)].Run(rng, index < fixed.size() ? fixed[index] : kNone);
+      }
+    });
+    if (!timed || SecondsSince(t0) * 1e3 >= p.budget_ms) break;
+  }
+  return samples;
+}
+
+}  // namespace
+
+double SequenceValue(const BeliefProgram& program, const Belief& start, const std::vector<int>& actions,
+                     double discount, double min_rule_probability, double* goal_probability) {
+  const GroundModel& m = program.model();
+  Belief b = start, next;
+  std::vector<double> apply;
+  double value = program.Reward(b), d = 1;
+  for (int a : actions) {
+    RuleProbabilities(m, a, b, min_rule_probability, apply);
+    Propagate(m, a, apply, b, next);
+    program.Derive(next);
+    b.swap(next);
+    d *= discount;
+    value += d * program.Reward(b);
+  }
+  if (goal_probability) *goal_probability = program.GoalProbability(b);
+  return value;
+}
+
+PradaPlanner::PradaPlanner(const Vocabulary& v, const RuleSet& rules, const PlannerParameters& p)
+    : vocabulary_(&v), rules_(rules), params_(p) {}
+
+Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint64_t seed,
+                                      const std::vector<GroundAtom>& hint) {
+  const auto t0 = Clock::now();
+  PlanResult result;
+  const uint64_t misses = cache_.misses();
+  RULELAB_ASSIGN_OR_RETURN(std::shared_ptr<const GroundModel> model, cache_.Get(*vocabulary_, rules_, state));
+  result.stats.grounding_seconds = SecondsSince(t0);
+  result.stats.grounding_cached = cache_.misses() == misses;
+  const GroundModel& m = *model;
+  result.stats.ground_actions = m.actions().size();
+  result.stats.ground_rules = m.rules().size();
+
+  const BeliefProgram program(m, task);
+  Start start;
+  start.belief = program.FromState(state);
+  start.reward = program.Reward(start.belief);
+  start.apply.resize(m.actions().size());
+  for (size_t a = 0; a < m.actions().size(); ++a) {
+    RuleProbabilities(m, static_cast<int>(a), start.belief, params_.min_rule_probability, start.apply[a]);
+  }
+  RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(*vocabulary_, state));
+  if (Satisfied(facts, task)) {
+    result.reason = "the goal already holds";
+    result.value = start.reward;
+    result.goal_probability = 1;
+    result.stats.seconds = SecondsSince(t0);
+    return result;
+  }
+
+  // libPRADA's "good old plans": the hint, and the hint without its first, its second, or both.
+  std::vector<std::vector<int>> fixed;
+  {
+    std::vector<int> h;
+    for (const GroundAtom& a : hint) {
+      const int i = m.FindAction(a);
+      if (i < 0) break;
+      h.push_back(i);
+    }
+    auto drop = [&](std::initializer_list<size_t> positions) {
+      std::vector<int> v;
+      for (size_t i = 0; i < h.size(); ++i) {
+        if (std::find(positions.begin(), positions.end(), i) == positions.end()) v.push_back(h[i]);
+      }
+      if (!v.empty() && std::find(fixed.begin(), fixed.end(), v) == fixed.end()) fixed.push_back(std::move(v));
+    };
+    drop({});
+    drop({0});
+    drop({1});
+    drop({0, 1});
+  }
+  // A sequence counts when it beats changing nothing: for a goal, when P(goal) exceeds
+  // min_goal_probability at some step; for other rewards, when its value beats the idle value.
+  const bool goal_task = task.kind == TaskKind::kGoal;
+  int horizon = params_.horizon;
+  double idle = 0;
+  auto counts = [&](const Sequence& s) {
+    return !s.actions.empty() && (goal_task ? s.max_goal > params_.min_goal_probability : s.value > idle + 1e-12);
+  };
+  std::vector<Sequence> samples;
+  Sequence best;
+  while (true) {
+    idle = 0;
+    for (int t = 0; t <= horizon; ++t) idle += std::pow(params_.discount, t) * start.reward;
+    const std::vector<int> levels =
+        params_.relevance_boost > 0 ? RelevanceLevels(m, task, horizon) : std::vector<int>{};
+    samples = SampleSequences(program, start, levels, fixed, params_, horizon, MixSeed(seed, static_cast<uint64_t>(horizon)));
+    result.stats.samples += static_cast<int>(samples.size());
+    result.stats.horizon = horizon;
+    best = Sequence();
+    for (const Sequence& s : samples) {
+      if (counts(s) && s.value > best.value) best = s;
+    }
+    if (!best.actions.empty() || params_.max_horizon <= horizon) break;
+    horizon = std::min(2 * horizon, params_.max_horizon);
+  }
+  bool fallback = false;
+  if (best.actions.empty() && goal_task && params_.heuristic_fallback) {
+    // Nothing reaches the goal: the sequence that ends closest to it (ties: larger value,
+    // then the lower sample index).
+    const AdditiveHeuristic h(m, task);
+    std::vector<double> estimate(samples.size());
+    ParallelFor(static_cast<int>(samples.size()), std::max(1, params_.threads), [&](int begin, int end, int) {
+      for (int i = begin; i < end; ++i) {
+        estimate[static_cast<size_t>(i)] = samples[static_cast<size_t>(i)].actions.empty()
+                                               ? AdditiveHeuristic::kUnreachable
+                                               : h.Estimate(samples[static_cast<size_t>(i)].leaf);
+      }
+    });
+    // The least estimate; ties: the larger value, then the lower sample index (so a hint,
+    // sample 0, wins ties and the agent keeps to its plan).
+    size_t k = samples.size();
+    for (size_t i = 0; i < samples.size(); ++i) {
+      if (estimate[i] >= AdditiveHeuristic::kUnreachable) continue;
+      if (k == samples.size() || estimate[i] < estimate[k] ||
+          (estimate[i] == estimate[k] && samples[i].value > samples[k].value)) {
+        k = i;
+      }
+    }
+    if (k < samples.size()) {
+      best = samples[k];
+      fallback = true;
+      result.reason = "no sampled sequence reaches the goal within " + std::to_string(horizon) +
+                      " steps; following the one that ends closest to it (h_add " +
+                      std::to_string(static_cast<int>(estimate[k])) + " from " +
+                      std::to_string(static_cast<int>(h.Estimate(start.belief))) + ")";
+    }
+  }
+  if (best.actions.empty()) {
+    bool any = false;
+    for (const Sequence& s : samples) any = any || !s.actions.empty();
+    result.reason = !any ? "no rule applies to any action in this state"
+                         : "none of the " + std::to_string(result.stats.samples) + " sampled action sequences of " +
+                               std::to_string(horizon) + " steps " +
+                               (goal_task ? "reaches the goal with a probability above " +
+                                                FormatNumber(params_.min_goal_probability)
+                                          : std::string("does better than changing nothing"));
+    result.stats.seconds = SecondsSince(t0);
+    return result;
+  }
+
+  if (params_.kind == PlannerKind::kAPrada && !fallback) {
+    // Drop actions while the value does not fall; the first action must stay one a rule covers.
+    std::vector<int> seq = best.actions;
+    double value = best.value, goal = best.goal_probability;
+    size_t t = 0;
+    while (t < seq.size() && seq.size() > 1) {
+      std::vector<int> shorter = seq;
+      shorter.erase(shorter.begin() + static_cast<long>(t));
+      double g = 0;
+      const double v = SequenceValue(program, start.belief, shorter, params_.discount, params_.min_rule_probability, &g);
+      if (v >= value && (t > 0 || m.CoveringRule(facts, shorter[0]) >= 0)) {
+        seq = std::move(shorter);
+        value = v;
+        goal = g;
+      } else {
+        ++t;
+      }
+    }
+    best.actions = std::move(seq);
+    best.value = value;
+    best.goal_probability = goal;
+  }
+  for (int a : best.actions) result.plan.push_back(m.actions()[static_cast<size_t>(a)].atom);
+  result.action = result.plan.front();
+  result.value = best.value;
+  result.goal_probability = best.goal_probability;
+  result.stats.seconds = SecondsSince(t0);
+  return result;
+}
+
+}  // namespace rulelab::plan

@@ -1,0 +1,229 @@
+#include "engine/plan/task_generators.h"
+
+#include <algorithm>
+#include <charconv>
+
+namespace rulelab::plan {
+
+namespace {
+
+constexpr int kDrawAttempts = 64;
+
+void Shuffle(std::vector<ObjectId>& v, Rng& rng) {
+  for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.Below(i)]);
+}
+
+std::optional<SymbolId> Find(const Vocabulary& v, const char* name) { return v.Find(name); }
+
+bool HoldsUnary(const State& s, std::optional<SymbolId> p, ObjectId o) {
+  return p && s.Holds(GroundAtom(*p, {o}));
+}
+
+// The objects of `state` that are of one of `kinds` and not out.
+std::vector<ObjectId> ObjectsOfKind(const Vocabulary& v, const State& state, std::initializer_list<const char*> kinds) {
+  const auto out = Find(v, "out");
+  std::vector<ObjectId> result;
+  for (ObjectId o : state.objects()) {
+    bool kind = false;
+    for (const char* k : kinds) kind = kind || HoldsUnary(state, Find(v, k), o);
+    if (kind && !HoldsUnary(state, out, o)) result.push_back(o);
+  }
+  return result;
+}
+
+GoalLiteral Literal(SymbolId s, std::initializer_list<ObjectId> args, bool positive = true) {
+  return {GroundAtom(s, args), positive};
+}
+
+class SpecGenerator : public TaskGenerator {
+ public:
+  explicit SpecGenerator(std::string spec) : spec_(std::move(spec)) {}
+  const std::string& spec() const override { return spec_; }
+
+  Result<Task> Draw(const Vocabulary& v, const State& state, Rng& rng) const override {
+    RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(v, state));
+    for (int attempt = 0; attempt < kDrawAttempts; ++attempt) {
+      RULELAB_ASSIGN_OR_RETURN(Task t, Make(v, state, rng));
+      if (!Satisfied(facts, t)) {
+        std::sort(t.literals.begin(), t.literals.end());
+        t.name = spec_ + " " + FormatTask(v, t);
+        return t;
+      }
+      if (!random_) break;
+    }
+    return Error::Semantic("task " + spec_ + ": every instance already holds in this state", "task");
+  }
+
+ protected:
+  virtual Result<Task> Make(const Vocabulary& v, const State& state, Rng& rng) const = 0;
+  std::string spec_;
+  bool random_ = true;
+};
+
+class TowerTasks : public SpecGenerator {
+ public:
+  TowerTasks(std::string spec, int n) : SpecGenerator(std::move(spec)), n_(n) {}
+
+ protected:
+  Result<Task> Make(const Vocabulary& v, const State& state, Rng& rng) const override {
+    std::vector<ObjectId> blocks = ObjectsOfKind(v, state, {"block"});
+    if (static_cast<int>(blocks.size()) < n_) {
+      return Error::Semantic("task " + spec_ + " needs " + std::to_string(n_) + " blocks; the state has " +
+                                 std::to_string(blocks.size()) + " that are not out",
+                             "task");
+    }
+    Shuffle(blocks, rng);
+    blocks.resize(static_cast<size_t>(n_));
+    if (const auto size = v.Find("size")) {
+      auto size_of = [&](ObjectId o) {
+        const double* s = state.Value(GroundAtom(*size, {o}));
+        return s ? *s : 0.0;
+      };
+      // Bottom (last) = largest; the shuffle breaks ties at random.
+      std::stable_sort(blocks.begin(), blocks.end(), [&](ObjectId a, ObjectId b) { return size_of(a) < size_of(b); });
+    }
+    Task t;
+    const SymbolId on = *v.Find("on");
+    for (size_t i = 0; i + 1 < blocks.size(); ++i) t.literals.push_back(Literal(on, {blocks[i], blocks[i + 1]}));
+    return t;
+  }
+
+ private:
+  int n_;
+};
+
+class ClearanceTasks : public SpecGenerator {
+ public:
+  explicit ClearanceTasks(std::string spec) : SpecGenerator(std::move(spec)) { random_ = false; }
+
+ protected:
+  Result<Task> Make(const Vocabulary& v, const State& state, Rng&) const override {
+    const std::vector<ObjectId> boxes = ObjectsOfKind(v, state, {"box"});
+    const std::vector<ObjectId> things = ObjectsOfKind(v, state, {"block", "ball"});
+    if (boxes.empty()) return Error::Semantic("task clearance needs a box; the state has none on the table", "task");
+    Task t;
+    for (ObjectId o : things) t.literals.push_back(Literal(*v.Find("inClosedBox"), {o}));
+    for (ObjectId b : boxes) t.literals.push_back(Literal(*v.Find("closed"), {b}));
+    return t;
+  }
+};
+
+class InboxTasks : public SpecGenerator {
+ public:
+  InboxTasks(std::string spec, std::optional<ObjectId> object) : SpecGenerator(std::move(spec)), object_(object) {}
+
+ protected:
+  Result<Task> Make(const Vocabulary& v, const State& state, Rng& rng) const override {
+    const SymbolId contains = *v.Find("contains");
+    const std::vector<ObjectId> boxes = ObjectsOfKind(v, state, {"box"});
+    ObjectId x;
+    if (object_) {
+      if (!state.HasObject(*object_)) {
+        return Error::Semantic("task " + spec_ + ": object " + std::to_string(*object_) + " is not in the state", "task");
+      }
+      x = *object_;
+    } else {
+      const std::vector<ObjectId> things = ObjectsOfKind(v, state, {"block", "ball"});
+      if (things.empty()) return Error::Semantic("task inbox needs a block or ball that is not out", "task");
+      x = things[rng.Below(things.size())];
+    }
+    std::vector<ObjectId> candidates;
+    for (ObjectId b : boxes) {
+      if (b != x && !state.Holds(GroundAtom(contains, {b, x}))) candidates.push_back(b);
+    }
+    if (candidates.empty()) {
+      return Error::Semantic("task " + spec_ + " needs a box that does not hold " + std::to_string(x) + " yet", "task");
+    }
+    Task t;
+    t.literals.push_back(Literal(contains, {candidates[rng.Below(candidates.size())], x}));
+    return t;
+  }
+
+ private:
+  std::optional<ObjectId> object_;
+};
+
+class FixedGoal : public SpecGenerator {
+ public:
+  FixedGoal(std::string spec, std::string goal) : SpecGenerator(std::move(spec)), goal_(std::move(goal)) { random_ = false; }
+
+ protected:
+  Result<Task> Make(const Vocabulary& v, const State& state, Rng&) const override { return ParseGoalTask(v, state, goal_); }
+
+ private:
+  std::string goal_;
+};
+
+class GoalList : public TaskGenerator {
+ public:
+  explicit GoalList(std::vector<std::string> goals) : goals_(std::move(goals)), spec_("goals") {}
+  const std::string& spec() const override { return spec_; }
+
+  Result<Task> Draw(const Vocabulary& v, const State& state, Rng& rng) const override {
+    RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(v, state));
+    for (int attempt = 0; attempt < kDrawAttempts; ++attempt) {
+      const std::string& g = goals_[rng.Below(goals_.size())];
+      auto t = ParseGoalTask(v, state, g);
+      if (!t.ok()) return t.error().WithContext("goal '" + g + "'");
+      if (!Satisfied(facts, t.value())) return t;
+    }
+    return Error::Semantic("every goal of the list already holds in this state", "task");
+  }
+
+ private:
+  std::vector<std::string> goals_;
+  std::string spec_;
+};
+
+Status Needs(const Vocabulary& v, const std::string& spec, std::initializer_list<const char*> names) {
+  std::string missing;
+  for (const char* n : names) {
+    if (!v.Find(n)) missing += (missing.empty() ? "" : ", ") + std::string(n);
+  }
+  if (missing.empty()) return Status::Ok();
+  return Error::InvalidArgument("task " + spec + " needs the symbols " + missing + ", which this world lacks", "task");
+}
+
+}  // namespace
+
+Result<std::unique_ptr<TaskGenerator>> ParseTaskSpec(const std::string& spec, const Vocabulary& v) {
+  const size_t colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  const std::string arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  if (kind == "tower") {
+    int n = 0;
+    const auto [ptr, ec] = std::from_chars(arg.data(), arg.data() + arg.size(), n);
+    if (arg.empty() || ec != std::errc() || ptr != arg.data() + arg.size() || n < 2 || n > 100) {
+      return Error::InvalidArgument("task '" + spec + "': tower:N takes a number of blocks N in [2, 100]", "task");
+    }
+    RULELAB_RETURN_IF_ERROR(Needs(v, spec, {"block", "on"}));
+    return std::unique_ptr<TaskGenerator>(std::make_unique<TowerTasks>(spec, n));
+  }
+  if (kind == "clearance" && colon == std::string::npos) {
+    RULELAB_RETURN_IF_ERROR(Needs(v, spec, {"block", "box", "closed", "inClosedBox"}));
+    return std::unique_ptr<TaskGenerator>(std::make_unique<ClearanceTasks>(spec));
+  }
+  if (kind == "inbox") {
+    RULELAB_RETURN_IF_ERROR(Needs(v, spec, {"box", "contains"}));
+    std::optional<ObjectId> object;
+    if (colon != std::string::npos) {
+      int o = -1;
+      const auto [ptr, ec] = std::from_chars(arg.data(), arg.data() + arg.size(), o);
+      if (arg.empty() || ec != std::errc() || ptr != arg.data() + arg.size() || o < 0) {
+        return Error::InvalidArgument("task '" + spec + "': inbox:X takes an object id X", "task");
+      }
+      object = o;
+    }
+    return std::unique_ptr<TaskGenerator>(std::make_unique<InboxTasks>(spec, object));
+  }
+  if (kind == "goal" && colon != std::string::npos) {
+    return std::unique_ptr<TaskGenerator>(std::make_unique<FixedGoal>(spec, arg));
+  }
+  return Error::InvalidArgument("unknown task '" + spec + "' (tower:N, clearance, inbox, inbox:X, goal:<literals>)", "task");
+}
+
+std::unique_ptr<TaskGenerator> GoalListTasks(std::vector<std::string> goals) {
+  return std::make_unique<GoalList>(std::move(goals));
+}
+
+}  // namespace rulelab::plan
