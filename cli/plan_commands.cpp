@@ -213,9 +213,9 @@ void AddSolveCommand(CLI::App& app) {
     RuleSet rules;
     std::unique_ptr<learn::Learner> learner;
     if (opt->true_rules) {
-      const auto* rw = dynamic_cast<const RulesWorld*>(prototype.get());
-      if (!rw) throw Exit{kExitBadInput, "--true-rules: only a rules world has true rules; use --rules or --learn"};
-      rules = rw->description().rules;
+      const auto* world = dynamic_cast<const RulesWorld*>(prototype.get());
+      if (!world) throw Exit{kExitBadInput, "--true-rules: only a rules world has true rules; use --rules or --learn"};
+      rules = world->description().rules;
     } else if (!opt->rules.empty()) {
       rules = LoadRules(v, opt->rules);
     } else {
@@ -228,6 +228,10 @@ void AddSolveCommand(CLI::App& app) {
       learner = std::make_unique<learn::Learner>(v, lp);
       rules = learner->rules();
     }
+    // A rules world's shuffles keep to its true rules (AgentParameters::walk_rules), whatever
+    // the agent plans with: the instances are the same for the true and a learned model.
+    const auto* truth = dynamic_cast<const RulesWorld*>(prototype.get());
+    if (truth) opt->agent.walk_rules = &truth->description().rules;
     auto planner = plan::MakePlanner(v, rules, params);
     plan::Agent agent(factory, *tasks, *planner, learner.get(), opt->agent);
     std::string csv = "episode,task,steps,success,planned,random,plan_ms_median\n";

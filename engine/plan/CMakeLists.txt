@@ -11,6 +11,7 @@ add_library(rulelab_plan
   belief.cpp
   relevance.cpp
   heuristic.cpp
+  search.cpp
   prada.cpp
   uct.cpp
   exact.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/logic/prediction.h"
+
 namespace rulelab::plan {
 
 namespace {
@@ -39,14 +41,46 @@ Agent::Agent(MakeWorld make_world, const TaskGenerator& tasks, Planner& planner,
              AgentParameters params)
     : make_world_(std::move(make_world)), tasks_(&tasks), planner_(&planner), learner_(learner), params_(params) {}
 
+namespace {
+
+// One step of the shuffle walk: a random action (among those the rules cover, when given);
+// false when the world's outcome was noise under the rules.
+Result<bool> WalkStep(World& world, const RuleSet* rules, Rng& rng) {
+  if (!rules) {
+    RULELAB_RETURN_IF_ERROR(world.Step(world.RandomAction(rng), rng));
+    return true;
+  }
+  const Vocabulary& v = world.vocabulary();
+  std::vector<std::pair<GroundAtom, Prediction>> covered;
+  RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(v, world.state()));
+  for (const GroundAtom& a : world.Actions()) {
+    Prediction p = Predict(*rules, world.state(), facts, a);
+    if (p.rule >= 0) covered.emplace_back(a, std::move(p));
+  }
+  if (covered.empty()) {
+    RULELAB_RETURN_IF_ERROR(world.Step(world.RandomAction(rng), rng));
+    return true;
+  }
+  const auto& [action, prediction] = covered[rng.Below(covered.size())];
+  RULELAB_ASSIGN_OR_RETURN(Experience e, world.Step(action, rng));
+  return prediction.Contains(e.post);
+}
+
+}  // namespace
+
 Status Agent::BeginEpisode() {
   const int index = next_episode_++;
   Error last = Error::Internal("no attempt");
   for (int attempt = 0; attempt < params_.reset_attempts; ++attempt) {
     RULELAB_ASSIGN_OR_RETURN(world_, make_world_());
     Rng walk(MixSeed(EpisodeSeed(params_.seed, index, kWalk), static_cast<uint64_t>(attempt)));
-    for (int i = 0; i < params_.reset_walk; ++i) {
-      RULELAB_RETURN_IF_ERROR(world_->Step(world_->RandomAction(walk), walk));
+    bool clean = true;
+    for (int i = 0; i < params_.reset_walk && clean; ++i) {
+      RULELAB_ASSIGN_OR_RETURN(clean, WalkStep(*world_, params_.walk_rules, walk));
+    }
+    if (!clean) {
+      last = Error::Semantic("every shuffle ended in noise");
+      continue;
     }
     Rng task_rng(MixSeed(EpisodeSeed(params_.seed, index, kTask), static_cast<uint64_t>(attempt)));
     auto task = tasks_->Draw(world_->vocabulary(), world_->state(), task_rng);
@@ -90,7 +124,7 @@ Result<StepRecord> Agent::Step() {
   }
   hint_.clear();
   if (have_action) {
-    hint_.assign(r.plan.begin() + 1, r.plan.end());
+    hint_ = r.plan;
   } else {
     r.decision = explore ? DecisionKind::kExplore : DecisionKind::kNoPlan;
     r.action = world_->RandomAction(act_rng_);

@@ -2,7 +2,8 @@
 // learner → replan, in episodes.
 //
 // An episode: a fresh world (the factory's initial state), shuffled into a random
-// configuration by `reset_walk` random actions, then a task drawn for that state; the agent
+// configuration by `reset_walk` random actions (see walk_rules), then a task drawn for that
+// state; the agent
 // then acts until the task is done or `max_steps` actions were taken. Each step:
 //   1. decide: act at random during the agent's first `random_steps` steps (over its whole life,
 //      not per episode), with probability `epsilon` afterwards, and whenever the planner has no
@@ -44,6 +45,11 @@ struct AgentParameters {
   int reset_walk = 20;      // random actions that shuffle the initial state into an episode's start
   int reset_attempts = 10;  // fresh shuffles tried until a task can be drawn
   uint64_t seed = 1;
+  // The world's true rules, when it has them (a rules world): the shuffle then takes only
+  // actions a rule covers, and starts again when an outcome was noise, so that an episode
+  // starts from a configuration the rules can produce (a noise flip can put a block on two
+  // others, or the table on a block). Not owned; may be null (then: World::RandomAction).
+  const RuleSet* walk_rules = nullptr;
 };
 Status ValidateParameters(const AgentParameters& p);
 
@@ -113,7 +119,7 @@ class Agent {
   int next_episode_ = 0;
   uint64_t steps_taken_ = 0;
   Rng act_rng_;
-  std::vector<GroundAtom> hint_;  // the rest of the last plan, if its first action was taken
+  std::vector<GroundAtom> hint_;  // the last plan, if its first action was taken (Planner::Plan's hint)
   std::vector<EpisodeRecord> finished_;
 };
 

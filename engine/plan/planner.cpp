@@ -36,6 +36,7 @@ Status ValidateParameters(const PlannerParameters& p) {
   if (p.max_horizon != 0 && (p.max_horizon < p.horizon || p.max_horizon > 100)) {
     return bad("max_horizon", "must be 0 or in [horizon, 100]");
   }
+  if (p.search_expansions < 0 || p.search_expansions > 1000000) return bad("search_expansions", "must be in [0, 1000000]");
   if (!(p.uct_c >= 0 && std::isfinite(p.uct_c))) return bad("uct_c", "must be a non-negative number");
   if (!(p.noise_penalty >= 0 && p.noise_penalty <= 1)) return bad("noise_penalty", "must be in [0, 1]");
   return Status::Ok();

@@ -47,6 +47,9 @@ struct PlannerParameters {
   // When no sequence counts, follow the one whose last belief is closest to the goal by the
   // additive heuristic (heuristic.h); false: no action.
   bool heuristic_fallback = true;
+  // When no sequence counts, search on the most likely outcomes for a plan to the goal (search.h),
+  // expanding at most this many states (0: never), and take it when PRADA values it above 0.
+  int search_expansions = 200;
   // When no sequence counts, sample again with twice the horizon, up to this many actions
   // (0: never), before falling back.
   int max_horizon = 0;
@@ -88,9 +91,10 @@ class Planner {
   virtual void SetRules(const RuleSet& rules) = 0;
   // One decision for `task` in `state`. Fails only on a state that does not fit the vocabulary
   // or is too large to ground; "no applicable action" is a result (action empty, reason set).
-  // `hint`: what is left of the previous decision's plan; PRADA tries it (and it without its
-  // first or second action, as libPRADA does) among its samples, so that an agent keeps to a
-  // plan unless a better one turns up. UCT ignores it.
+  // `hint`: the previous decision's plan; PRADA tries it (and it without its first or second
+  // action, as libPRADA does with its "good old plans") among its samples, so that an agent
+  // keeps to a plan unless a better one turns up, and retries an action that failed. UCT
+  // ignores it.
   virtual Result<PlanResult> Plan(const State& state, const Task& task, uint64_t seed,
                                   const std::vector<GroundAtom>& hint) = 0;
   Result<PlanResult> Plan(const State& state, const Task& task, uint64_t seed) { return Plan(state, task, seed, {}); }

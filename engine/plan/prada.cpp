@@ -9,6 +9,7 @@
 #include "engine/plan/heuristic.h"
 #include "engine/plan/parallel.h"
 #include "engine/plan/relevance.h"
+#include "engine/plan/search.h"
 
 namespace rulelab::plan {
 
@@ -58,13 +59,14 @@ class Sampler {
     b_ = start_.belief;
     double value = start_.reward, discount = 1;
     bool following = true;
-    for (int t = 0; t < horizon_; ++t) {
+    const int horizon = std::max(horizon_, static_cast<int>(fixed.size()));
+    for (int t = 0; t < horizon; ++t) {
       double total = 0;
       for (size_t a = 0; a < m_.actions().size(); ++a) {
         const std::vector<double>& apply = t == 0 ? start_.apply[a] : Compute(static_cast<int>(a));
         double w = ManipulatingWeight(m_, static_cast<int>(a), apply);
         const int level = levels_.empty() ? 0 : levels_[a];
-        if (w > 0 && level >= 1 && level <= horizon_ - t) w *= 1 + p_.relevance_boost * std::ldexp(1.0, 1 - level);
+        if (w > 0 && level >= 1 && level <= horizon - t) w *= 1 + p_.relevance_boost * std::ldexp(1.0, 1 - level);
         weights_[a] = w;
         total += w;
       }
@@ -144,7 +146,7 @@ std::vector<Sequence> SampleSequences(const BeliefProgram& program, const Start&
 }  // namespace
 
 double SequenceValue(const BeliefProgram& program, const Belief& start, const std::vector<int>& actions,
-                     double discount, double min_rule_probability, double* goal_probability) {
+                     double discount, double min_rule_probability, double* goal_probability, double* max_goal) {
   const GroundModel& m = program.model();
   Belief b = start, next;
   std::vector<double> apply;
@@ -156,6 +158,7 @@ double SequenceValue(const BeliefProgram& program, const Belief& start, const st
     b.swap(next);
     d *= discount;
     value += d * program.Reward(b);
+    if (max_goal) *max_goal = std::max(*max_goal, program.GoalProbability(b));
   }
   if (goal_probability) *goal_probability = program.GoalProbability(b);
   return value;
@@ -194,6 +197,7 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
   }
 
   // libPRADA's "good old plans": the hint, and the hint without its first, its second, or both.
+  // The agent passes its whole previous plan: the first variant retries an action that failed.
   std::vector<std::vector<int>> fixed;
   {
     std::vector<int> h;
@@ -240,6 +244,24 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     horizon = std::min(2 * horizon, params_.max_horizon);
   }
   bool fallback = false;
+  if (best.actions.empty() && goal_task && params_.search_expansions > 0) {
+    const AdditiveHeuristic h(m, task);
+    RULELAB_ASSIGN_OR_RETURN(auto found, SearchPlan(m, program, h, state, task, params_.search_expansions,
+                                                    std::max(32, 4 * params_.horizon)));
+    if (found && !found->empty()) {
+      Sequence s;
+      s.actions = std::move(*found);
+      s.value = SequenceValue(program, start.belief, s.actions, params_.discount, params_.min_rule_probability,
+                              &s.goal_probability, &s.max_goal);
+      if (s.max_goal > 0) {
+        best = std::move(s);
+        fallback = true;
+        result.reason = "no sampled sequence reaches the goal within " + std::to_string(horizon) +
+                        " steps; following a plan of " + std::to_string(best.actions.size()) +
+                        " steps found by search on the most likely outcomes";
+      }
+    }
+  }
   if (best.actions.empty() && goal_task && params_.heuristic_fallback) {
     // Nothing reaches the goal: the sequence that ends closest to it (ties: larger value,
     // then the lower sample index).

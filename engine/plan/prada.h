@@ -12,8 +12,14 @@
 //   4. return the best sequence (ties: the lowest sample index) and its first action;
 //   5. A-PRADA only: try to drop each action of the best sequence in turn, keeping a shorter
 //      sequence whenever its value does not fall (libPRADA's shorten_plan).
-// No sequence with a positive value: with max_horizon, sample again with twice the horizon;
-// otherwise the result has no action and says why.
+// A goal sequence counts only when P(goal) exceeds min_goal_probability at some step (libPRADA's
+// threshold_reward). The first samples follow the hint (the previous plan, and it without its
+// first or second action: libPRADA's good old plans), beyond the horizon if it is longer.
+// When no sequence counts (the goal lies beyond the horizon), in this order: with max_horizon,
+// sample again with twice the horizon; search on the most likely outcomes for a plan to the
+// goal (search.h) and take it if its value on beliefs is positive; take the sequence whose last
+// belief is closest to the goal by h_add (heuristic.h). These three are rulelab's additions.
+// Otherwise the result has no action and says why.
 #pragma once
 
 #include "engine/plan/belief.h"
@@ -43,8 +49,9 @@ class PradaPlanner : public Planner {
 
 // The factored-frontier value Σ_{t=0..T} γ^t R(b_t) of a fixed sequence of ground actions
 // (indices into program.model().actions()) from belief `start`; `goal_probability` (optional)
-// receives P(goal) in the last belief.
+// receives P(goal) in the last belief, `max_goal` its largest value at any step.
 double SequenceValue(const BeliefProgram& program, const Belief& start, const std::vector<int>& actions,
-                     double discount, double min_rule_probability, double* goal_probability = nullptr);
+                     double discount, double min_rule_probability, double* goal_probability = nullptr,
+                     double* max_goal = nullptr);
 
 }  // namespace rulelab::plan
