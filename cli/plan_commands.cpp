@@ -44,6 +44,10 @@ void AddPlannerOptions(CLI::App* cmd, PlanOptions& o) {
       ->capture_default_str();
   cmd->add_option("--max-horizon", o.params.max_horizon, "PRADA: double the horizon up to this when nothing reaches the goal (0: never)")
       ->capture_default_str();
+  cmd->add_option("--search-expansions", o.params.search_expansions,
+                  "PRADA: states a search on the most likely outcomes may expand when nothing reaches the goal (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--uct-c", o.params.uct_c, "UCT: exploration constant")->capture_default_str();
   cmd->add_option("--noise-penalty", o.params.noise_penalty, "UCT: value factor after a noise outcome")->capture_default_str();
 }

@@ -164,14 +164,21 @@ void BeliefProgram::DeriveTransClosure(SymbolId s, Belief& b) const {
   const uint32_t base = model_->table(sym.definition.base).base;
   const uint32_t out = model_->table(s).base;
   const size_t n = static_cast<size_t>(model_->num_objects());
+  // R ← 1 − (1 − B(i,j)) Π_k (1 − B(i,k) R(k,j)), over the few k with B(i,k) > 0.
   std::vector<double> r(b.begin() + base, b.begin() + base + static_cast<long>(n * n));
   std::vector<double> next(n * n);
+  std::vector<std::vector<size_t>> successors(n);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < n; ++k) {
+      if (b[base + i * n + k] > 0) successors[i].push_back(k);
+    }
+  }
   for (size_t round = 0; round < n; ++round) {
     double change = 0;
     for (size_t i = 0; i < n; ++i) {
       for (size_t j = 0; j < n; ++j) {
         double none = 1 - b[base + i * n + j];
-        for (size_t k = 0; k < n && none > 0; ++k) none *= 1 - b[base + i * n + k] * r[k * n + j];
+        for (size_t k : successors[i]) none *= 1 - b[base + i * n + k] * r[k * n + j];
         next[i * n + j] = 1 - none;
         change = std::max(change, std::fabs(next[i * n + j] - r[i * n + j]));
       }

@@ -218,7 +218,29 @@ Result<GroundModel> GroundModel::Build(const Vocabulary& v, const RuleSet& rules
       grounder.Ground(atom);
     });
   }
+  m.IndexReaders();
   return m;
+}
+
+void GroundModel::IndexReaders() {
+  std::vector<std::vector<uint32_t>> rows(belief_size_);
+  for (size_t a = 0; a < actions_.size(); ++a) {
+    for (uint32_t g : actions_[a].ground_rules) {
+      auto add = [&](uint32_t k) {
+        if (k == kNoIndex) return;
+        if (rows[k].empty() || rows[k].back() != a) rows[k].push_back(static_cast<uint32_t>(a));
+      };
+      for (const GroundLiteral& l : ground_rules_[g].context) add(l.index);
+      for (const GroundLiteral& l : ground_rules_[g].comparisons) {
+        add(l.index);
+        add(l.defined);
+      }
+    }
+  }
+  reader_begin_.assign(belief_size_ + 1, 0);
+  for (size_t k = 0; k < belief_size_; ++k) reader_begin_[k + 1] = reader_begin_[k] + static_cast<uint32_t>(rows[k].size());
+  readers_.reserve(reader_begin_.back());
+  for (const auto& r : rows) readers_.insert(readers_.end(), r.begin(), r.end());
 }
 
 int GroundModel::IndexOf(ObjectId o) const {

@@ -26,6 +26,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "engine/logic/coverage.h"
@@ -110,6 +111,12 @@ class GroundModel {
   // The flat index of an atom over object ids; nullopt when an object is not in the model.
   std::optional<uint32_t> Index(const GroundAtom& atom) const;
 
+  // The actions some ground rule of which reads belief entry k (a context literal or a
+  // comparison): those whose rule probabilities change when the marginal k changes.
+  std::span<const uint32_t> ActionsReading(uint32_t k) const {
+    return {readers_.data() + reader_begin_[k], readers_.data() + reader_begin_[k + 1]};
+  }
+
   // Exact coverage in a concrete state: the ground rule that uniquely covers ground action
   // `action` in the state of `facts`, or -1 when the default rule applies. REQUIRES: `facts`
   // derived from a state with this model's objects and static facts (GroundingCache keys).
@@ -127,6 +134,8 @@ class GroundModel {
   size_t belief_size_ = 0;
   std::vector<GroundAction> actions_;
   std::vector<GroundRule> ground_rules_;
+  std::vector<uint32_t> reader_begin_, readers_;  // ActionsReading, as compressed rows
+  void IndexReaders();
   friend class Grounder;
 };
 

@@ -115,6 +115,22 @@ void AdditiveHeuristic::DeriveCosts(Costs& c) const {
   for (const CompiledBody& b : bodies_) DeriveConjunction(b, c);
 }
 
+std::vector<uint64_t> AdditiveHeuristic::Key(const Belief& b) const {
+  const Vocabulary& v = m_->vocabulary();
+  std::vector<uint64_t> key;
+  size_t bit = 0;
+  for (size_t s = 0; s < v.size(); ++s) {
+    const Symbol& sym = v.at(static_cast<SymbolId>(s));
+    if (sym.is_action() || sym.is_function()) continue;
+    const TableLayout& t = m_->table(static_cast<SymbolId>(s));
+    for (uint32_t k = t.base; k < t.base + t.size; ++k, ++bit) {
+      if (bit % 64 == 0) key.push_back(0);
+      if (b[k] >= 0.5) key.back() |= uint64_t{1} << (bit % 64);
+    }
+  }
+  return key;
+}
+
 double AdditiveHeuristic::Estimate(const Belief& b) const {
   if (task_.kind == TaskKind::kMaximize) return 0;
   const GroundModel& m = *m_;

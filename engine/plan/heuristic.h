@@ -30,6 +30,10 @@ class AdditiveHeuristic {
 
   static constexpr double kUnreachable = 1e9;
 
+  // What Estimate reads of a belief: the predicates that hold with probability ≥ ½, as bits.
+  // Beliefs with the same key have the same estimate.
+  std::vector<uint64_t> Key(const Belief& b) const;
+
  private:
   struct Costs {
     std::vector<double> when_true, when_false;  // per flat index

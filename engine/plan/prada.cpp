@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "engine/core/rng.h"
 #include "engine/plan/heuristic.h"
@@ -32,6 +33,7 @@ struct Start {
   Belief belief;
   double reward = 0;
   std::vector<std::vector<double>> apply;  // per action
+  std::vector<double> weight;              // per action: ManipulatingWeight of apply
 };
 
 double ManipulatingWeight(const GroundModel& m, int a, const std::vector<double>& apply) {
@@ -43,28 +45,40 @@ double ManipulatingWeight(const GroundModel& m, int a, const std::vector<double>
   return w;
 }
 
-// One thread's scratch space for sampling sequences.
+// One thread's scratch space for sampling sequences. Rule probabilities are recomputed after
+// a step only for the actions whose rules read a marginal that changed.
 class Sampler {
  public:
   Sampler(const BeliefProgram& program, const Start& start, const std::vector<int>& levels,
           const PlannerParameters& p, int horizon)
       : program_(program), m_(program.model()), start_(start), levels_(levels), p_(p), horizon_(horizon) {
     apply_.resize(m_.actions().size());
+    raw_.resize(m_.actions().size());
     weights_.resize(m_.actions().size());
+    dirty_.resize(m_.actions().size());
   }
 
   // A sequence that starts with `fixed` (as long as its actions apply) and is sampled on.
   Sequence Run(Rng& rng, const std::vector<int>& fixed) {
     Sequence s;
     b_ = start_.belief;
+    for (size_t a = 0; a < apply_.size(); ++a) {
+      apply_[a] = start_.apply[a];
+      raw_[a] = start_.weight[a];
+      dirty_[a] = false;
+    }
     double value = start_.reward, discount = 1;
     bool following = true;
     const int horizon = std::max(horizon_, static_cast<int>(fixed.size()));
     for (int t = 0; t < horizon; ++t) {
       double total = 0;
       for (size_t a = 0; a < m_.actions().size(); ++a) {
-        const std::vector<double>& apply = t == 0 ? start_.apply[a] : Compute(static_cast<int>(a));
-        double w = ManipulatingWeight(m_, static_cast<int>(a), apply);
+        if (dirty_[a]) {
+          RuleProbabilities(m_, static_cast<int>(a), b_, p_.min_rule_probability, apply_[a]);
+          raw_[a] = ManipulatingWeight(m_, static_cast<int>(a), apply_[a]);
+          dirty_[a] = false;
+        }
+        double w = raw_[a];
         const int level = levels_.empty() ? 0 : levels_[a];
         if (w > 0 && level >= 1 && level <= horizon - t) w *= 1 + p_.relevance_boost * std::ldexp(1.0, 1 - level);
         weights_[a] = w;
@@ -83,9 +97,12 @@ class Sampler {
         }
         while (weights_[chosen] <= 0) --chosen;  // u rounded onto the end
       }
-      const std::vector<double>& apply = t == 0 ? start_.apply[chosen] : apply_[chosen];
-      Propagate(m_, static_cast<int>(chosen), apply, b_, next_);
+      Propagate(m_, static_cast<int>(chosen), apply_[chosen], b_, next_);
       program_.Derive(next_);
+      for (uint32_t k = 0; k < next_.size(); ++k) {
+        if (next_[k] == b_[k]) continue;
+        for (uint32_t a : m_.ActionsReading(k)) dirty_[a] = true;
+      }
       b_.swap(next_);
       discount *= p_.discount;
       value += discount * program_.Reward(b_);
@@ -99,11 +116,6 @@ class Sampler {
   }
 
  private:
-  const std::vector<double>& Compute(int a) {
-    RuleProbabilities(m_, a, b_, p_.min_rule_probability, apply_[static_cast<size_t>(a)]);
-    return apply_[static_cast<size_t>(a)];
-  }
-
   const BeliefProgram& program_;
   const GroundModel& m_;
   const Start& start_;
@@ -112,7 +124,9 @@ class Sampler {
   int horizon_;
   Belief b_, next_;
   std::vector<std::vector<double>> apply_;
-  std::vector<double> weights_;
+  std::vector<double> raw_;      // ManipulatingWeight of apply_
+  std::vector<double> weights_;  // raw_ with the relevance factor of this step
+  std::vector<char> dirty_;
 };
 
 // Samples until the budget is spent; samples[i] is sample i, whatever thread drew it.
@@ -184,8 +198,10 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
   start.belief = program.FromState(state);
   start.reward = program.Reward(start.belief);
   start.apply.resize(m.actions().size());
+  start.weight.resize(m.actions().size());
   for (size_t a = 0; a < m.actions().size(); ++a) {
     RuleProbabilities(m, static_cast<int>(a), start.belief, params_.min_rule_probability, start.apply[a]);
+    start.weight[a] = ManipulatingWeight(m, static_cast<int>(a), start.apply[a]);
   }
   RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(*vocabulary_, state));
   if (Satisfied(facts, task)) {
@@ -266,14 +282,26 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     // Nothing reaches the goal: the sequence that ends closest to it (ties: larger value,
     // then the lower sample index).
     const AdditiveHeuristic h(m, task);
-    std::vector<double> estimate(samples.size());
-    ParallelFor(static_cast<int>(samples.size()), std::max(1, params_.threads), [&](int begin, int end, int) {
+    // Leaves that look alike to the heuristic are estimated once.
+    std::map<std::vector<uint64_t>, size_t> distinct;
+    std::vector<size_t> of(samples.size());
+    std::vector<size_t> representative;
+    for (size_t i = 0; i < samples.size(); ++i) {
+      if (samples[i].actions.empty()) continue;
+      auto [it, added] = distinct.emplace(h.Key(samples[i].leaf), representative.size());
+      if (added) representative.push_back(i);
+      of[i] = it->second;
+    }
+    std::vector<double> distinct_estimate(representative.size());
+    ParallelFor(static_cast<int>(representative.size()), std::max(1, params_.threads), [&](int begin, int end, int) {
       for (int i = begin; i < end; ++i) {
-        estimate[static_cast<size_t>(i)] = samples[static_cast<size_t>(i)].actions.empty()
-                                               ? AdditiveHeuristic::kUnreachable
-                                               : h.Estimate(samples[static_cast<size_t>(i)].leaf);
+        distinct_estimate[static_cast<size_t>(i)] = h.Estimate(samples[representative[static_cast<size_t>(i)]].leaf);
       }
     });
+    std::vector<double> estimate(samples.size(), AdditiveHeuristic::kUnreachable);
+    for (size_t i = 0; i < samples.size(); ++i) {
+      if (!samples[i].actions.empty()) estimate[i] = distinct_estimate[of[i]];
+    }
     // The least estimate; ties: the larger value, then the lower sample index (so a hint,
     // sample 0, wins ties and the agent keeps to its plan).
     size_t k = samples.size();
