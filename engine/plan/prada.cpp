@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "engine/core/rng.h"
 #include "engine/plan/heuristic.h"
@@ -260,8 +261,15 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     horizon = std::min(2 * horizon, params_.max_horizon);
   }
   bool fallback = false;
-  if (best.actions.empty() && goal_task && params_.search_expansions > 0) {
-    const AdditiveHeuristic h(m, task);
+  // No relaxed plan reaches the goal: neither search nor the heuristic can help.
+  std::optional<AdditiveHeuristic> heuristic;
+  bool unreachable = false;
+  if (best.actions.empty() && goal_task && (params_.search_expansions > 0 || params_.heuristic_fallback)) {
+    heuristic.emplace(m, task);
+    unreachable = heuristic->Estimate(start.belief) >= AdditiveHeuristic::kUnreachable;
+  }
+  if (best.actions.empty() && goal_task && params_.search_expansions > 0 && !unreachable) {
+    const AdditiveHeuristic& h = *heuristic;
     RULELAB_ASSIGN_OR_RETURN(auto found, SearchPlan(m, program, h, state, task, params_.search_expansions,
                                                     std::max(32, 4 * params_.horizon)));
     if (found && !found->empty()) {
@@ -278,10 +286,10 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
       }
     }
   }
-  if (best.actions.empty() && goal_task && params_.heuristic_fallback) {
+  if (best.actions.empty() && goal_task && params_.heuristic_fallback && !unreachable) {
     // Nothing reaches the goal: the sequence that ends closest to it (ties: larger value,
     // then the lower sample index).
-    const AdditiveHeuristic h(m, task);
+    const AdditiveHeuristic& h = *heuristic;
     // Leaves that look alike to the heuristic are estimated once.
     std::map<std::vector<uint64_t>, size_t> distinct;
     std::vector<size_t> of(samples.size());
@@ -325,6 +333,7 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     bool any = false;
     for (const Sequence& s : samples) any = any || !s.actions.empty();
     result.reason = !any ? "no rule applies to any action in this state"
+                    : unreachable ? "no sequence of the rules' outcomes reaches the goal from here (the relaxed plan fails)"
                          : "none of the " + std::to_string(result.stats.samples) + " sampled action sequences of " +
                                std::to_string(horizon) + " steps " +
                                (goal_task ? "reaches the goal with a probability above " +
