@@ -53,6 +53,7 @@ gtest_discover_tests(rulelab_learn_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)
 
 # Test folders of their own (each defines its executables when its subject exists).
+add_subdirectory(engine/plan)
 foreach(dir engine/world/desk render server web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -79,7 +79,7 @@ class BodyBelief {
 
 }  // namespace
 
-BeliefProgram::BeliefProgram(const GroundModel& model, const Task& task) : model_(&model), task_(task) {
+BeliefProgram::BeliefProgram(const GroundModel& model, const Task& task, Scope scope) : model_(&model), task_(task) {
   const Vocabulary& v = model.vocabulary();
   std::vector<SymbolId> roots = TaskSymbols(task);
   for (const GroundRule& g : model.rules()) {
@@ -88,7 +88,7 @@ BeliefProgram::BeliefProgram(const GroundModel& model, const Task& task) : model
   }
   const std::vector<bool> needed = WithDependencies(v, roots);
   for (SymbolId s : v.derivation_order()) {
-    if (!needed[s]) continue;
+    if (!needed[s] && scope == Scope::kNeeded) continue;
     derive_.push_back(s);
     if (v.at(s).kind == SymbolKind::kConjunction || v.at(s).kind == SymbolKind::kCount) bodies_.emplace_back(model, s);
   }

@@ -42,7 +42,9 @@ using Belief = std::vector<double>;
 // literals as flat indices. Immutable; shareable between threads.
 class BeliefProgram {
  public:
-  BeliefProgram(const GroundModel& model, const Task& task);
+  // kAll derives every derived symbol of the vocabulary (for tests and diagnostics).
+  enum class Scope : uint8_t { kNeeded, kAll };
+  BeliefProgram(const GroundModel& model, const Task& task, Scope scope = Scope::kNeeded);
 
   const GroundModel& model() const { return *model_; }
   // The belief of a concrete state (marginals 0/1), derived symbols computed.

@@ -25,6 +25,7 @@ struct Sequence {
   double value = -std::numeric_limits<double>::infinity();
   double goal_probability = 0;  // P(goal) in the last belief
   double max_goal = 0;          // the largest P(goal) at any step
+  bool followed = false;        // it began with a whole hint, every action of which applied
   Belief leaf;                  // the last belief, when the heuristic may be needed
 };
 
@@ -70,6 +71,7 @@ class Sampler {
     }
     double value = start_.reward, discount = 1;
     bool following = true;
+    size_t fixed_applied = 0;
     const int horizon = std::max(horizon_, static_cast<int>(fixed.size()));
     for (int t = 0; t < horizon; ++t) {
       double total = 0;
@@ -89,6 +91,7 @@ class Sampler {
       size_t chosen = 0;
       if (static_cast<size_t>(t) < fixed.size() && following && weights_[static_cast<size_t>(fixed[static_cast<size_t>(t)])] > 0) {
         chosen = static_cast<size_t>(fixed[static_cast<size_t>(t)]);
+        ++fixed_applied;
       } else {
         following = false;
         const double u = rng.Uniform() * total;
@@ -112,6 +115,7 @@ class Sampler {
     }
     s.value = value;
     s.goal_probability = program_.GoalProbability(b_);
+    s.followed = !fixed.empty() && fixed_applied == fixed.size();
     if (p_.heuristic_fallback) s.leaf = b_;
     return s;
   }
@@ -240,8 +244,12 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
   const bool goal_task = task.kind == TaskKind::kGoal;
   int horizon = params_.horizon;
   double idle = 0;
+  // A hint followed to its end is a plan made on purpose (by search, say): like a search plan,
+  // it counts as soon as it reaches the goal with any probability.
   auto counts = [&](const Sequence& s) {
-    return !s.actions.empty() && (goal_task ? s.max_goal > params_.min_goal_probability : s.value > idle + 1e-12);
+    if (s.actions.empty()) return false;
+    if (!goal_task) return s.value > idle + 1e-12;
+    return s.max_goal > (s.followed ? 0.0 : params_.min_goal_probability);
   };
   std::vector<Sequence> samples;
   Sequence best;
