@@ -22,6 +22,9 @@ Result<PlanEvaluation> EvaluatePlan(const Vocabulary& v, const RuleSet& rules, c
   PlanEvaluation out;
   RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(v, state));
   std::vector<Branch> branches{{state, Satisfied(facts, task), 1.0}};
+  // Success is counted when a branch first reaches the goal: the agent would stop there, so
+  // what the later actions do to it (noise included) does not take it back.
+  out.success_probability = branches[0].done ? 1.0 : 0.0;
   out.value = Reward(facts, task);
   out.max_branches = 1;
   double d = 1;
@@ -55,12 +58,12 @@ Result<PlanEvaluation> EvaluatePlan(const Vocabulary& v, const RuleSet& rules, c
     for (Branch& b : next) {
       RULELAB_ASSIGN_OR_RETURN(Facts f, Facts::Derive(v, b.state));
       out.value += d * b.probability * Reward(f, task);
-      b.done = b.done || Satisfied(f, task);
+      if (!b.done && Satisfied(f, task)) {
+        b.done = true;
+        out.success_probability += b.probability;
+      }
     }
     branches = std::move(next);
-  }
-  for (const Branch& b : branches) {
-    if (b.done) out.success_probability += b.probability;
   }
   return out;
 }

@@ -7,7 +7,8 @@
 // gives one successor with its probability, identical successors are merged. The noise outcome
 // (a rule's, or the default rule's) names no successor: its branch is dropped and counts as a
 // failure. The results are therefore what the rules guarantee whatever noise does:
-//   success_probability  P(the task is done at some step 0..T) — the agent stops there;
+//   success_probability  P(the task is done at some step 0..T) — the agent stops there, so
+//                        what later actions do to a branch that got there does not count;
 //   value                Σ_{t=0..T} γ^t E[R(s_t)] with the actions carried on after success
 //                        (PRADA's objective, evaluated exactly; dropped branches give 0);
 //   noise_probability    the probability mass dropped to noise.

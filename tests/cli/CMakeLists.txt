@@ -67,3 +67,45 @@ rulelab_cli_test(NAME render_unknown_scenario EXIT 2 STREAM stderr
 rulelab_cli_test(NAME experiment_bad_setting EXIT 2 STREAM stderr
   MATCH "unknown setting 'batch\\+fuzzy'"
   ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --settings batch+fuzzy --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
+
+# Planning (issue 12): libPRADA's demo recommendation, bad goals, no applicable plan, the agent loop.
+set(demo_plan --symbols ${data}/desktop/symbols.dat --rules ${data}/desktop/plan_rules.dat --state ${data}/desktop/plan_state.dat)
+rulelab_cli_test(NAME plan_libprada_demo EXIT 0
+  MATCH "^\\{\"action\":\"grab\\(69\\)\",.*\"plan\":\\[\"grab\\(69\\)\",\"puton\\(67\\)\",\"grab\\(66\\)\",\"puton\\(69\\)\"\\],.*\"success_probability\":0\\.3357306,\"value\":0\\.1941528"
+  ARGS plan ${demo_plan} --goal "on(66 69) on(69 67)" --planner prada --horizon 4 --samples 500 --discount 0.95 --seed 1 --json)
+rulelab_cli_test(NAME plan_reward_file EXIT 0
+  MATCH "\"action\":\"grab\\(69\\)\""
+  ARGS plan ${demo_plan} --reward-file ${bad}/demo_reward.dat --json)
+rulelab_cli_test(NAME plan_aprada EXIT 0
+  MATCH "\"planner\":\"a-prada\""
+  ARGS plan ${demo_plan} --goal "on(69 67)" --planner a-prada --json)
+rulelab_cli_test(NAME plan_unknown_symbol EXIT 2 STREAM stderr
+  MATCH "goal literal 'flying\\(66\\)': unknown symbol 'flying'"
+  ARGS plan ${demo_plan} --goal "on(66 69) flying(66)" --json)
+rulelab_cli_test(NAME plan_unknown_object EXIT 2 STREAM stderr
+  MATCH "goal literal 'on\\(66 99\\)': object 99 is not in the state"
+  ARGS plan ${demo_plan} --goal "on(66 99)" --json)
+rulelab_cli_test(NAME plan_contradiction EXIT 2 STREAM stderr
+  MATCH "goal literals 'on\\(66 69\\)' and '-on\\(66 69\\)' contradict each other"
+  ARGS plan ${demo_plan} --goal "on(66 69) -on(66 69)" --json)
+rulelab_cli_test(NAME plan_unreachable_literal EXIT 2 STREAM stderr
+  MATCH "goal literal 'block\\(65\\)' can never hold"
+  ARGS plan ${demo_plan} --goal "block(65)" --json)
+rulelab_cli_test(NAME plan_no_action EXIT 0
+  MATCH "\"action\":null,.*\"reason\":\"[^\"]+\",.*\"success_probability\":0\\.0"
+  ARGS plan ${demo_plan} --goal "on(60 66)" --json)
+rulelab_cli_test(NAME plan_goal_and_reward_file EXIT 2 STREAM stderr
+  MATCH "excludes"
+  ARGS plan ${demo_plan} --goal "on(66 69)" --reward-file ${bad}/demo_reward.dat)
+rulelab_cli_test(NAME solve_slippery EXIT 0
+  MATCH "^\\{\"decisions\":[0-9]+,\"episodes\":5,\"mean_steps\":[0-9.]+,\"plan_ms\":\\{\"median\":[0-9.e-]+,\"p90\":[0-9.e-]+\\},\"success_rate\":[0-9.]+,\"successes\":[0-9]\\}"
+  ARGS solve --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --task tower:3 --true-rules --episodes 5 --max-steps 20 --seed 1 --json)
+rulelab_cli_test(NAME solve_desk_true_rules EXIT 2 STREAM stderr
+  MATCH "only a rules world has true rules"
+  ARGS solve --world desk:thesis --task tower:3 --true-rules --episodes 1 --max-steps 5)
+rulelab_cli_test(NAME solve_bad_task EXIT 2 STREAM stderr
+  MATCH "tower:N takes a number of blocks N in \\[2, 100\\]"
+  ARGS solve --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --task tower:x --true-rules)
+rulelab_cli_test(NAME solve_needs_rules EXIT 2 STREAM stderr
+  MATCH "give --rules, --true-rules or --learn"
+  ARGS solve --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --task tower:3)

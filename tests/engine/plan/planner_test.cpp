@@ -64,10 +64,18 @@ TEST(Exact, EvaluatesTheDemoPlanByEnumeratingOutcomes) {
   const PlanResult r = MustPlan(planner, p.state, task, 7);
   ASSERT_OK_AND_ASSIGN(PlanEvaluation ours, EvaluatePlan(p.v(), p.rules, p.state, r.plan, task, 0.95));
   EXPECT_GE(ours.value, e.value - 1e-12);
-  // A plan that stops short reaches nothing; one that goes on after the goal keeps it.
+  // A plan that stops short reaches nothing.
   ASSERT_OK_AND_ASSIGN(PlanEvaluation half, EvaluatePlan(p.v(), p.rules, p.state,
                                                          Actions(p.v(), {"grab(69)", "puton(67)"}), task, 0.95));
   EXPECT_EQ(half.success_probability, 0.0);
+  // Success is counted where the goal is first reached: an action after it that falls to the
+  // default rule (noise 0.5 here) takes nothing back from the success probability, only from
+  // the value of the steps after.
+  const Task near = testing::Goal(p.v(), p.state, "on(69 67)");
+  ASSERT_OK_AND_ASSIGN(PlanEvaluation on, EvaluatePlan(p.v(), p.rules, p.state,
+                                                       Actions(p.v(), {"grab(69)", "puton(67)", "puton(67)"}), near, 0.95));
+  EXPECT_NEAR(on.success_probability, 0.71, 1e-12);
+  EXPECT_NEAR(on.value, 0.95 * 0.95 * 0.71 + std::pow(0.95, 3) * 0.71 * 0.5, 1e-12);
 }
 
 TEST(Exact, FactoredFrontierIsExactWhenRulesAreDeterministic) {
