@@ -251,14 +251,16 @@ double BeliefProgram::GoalProbability(const Belief& b) const {
   return p;
 }
 
+double BeliefProgram::ExpectedLiterals(const Belief& b) const {
+  double sum = 0;
+  for (const TaskLiteral& l : literals_) sum += l.positive ? b[l.index] : 1 - b[l.index];
+  return sum;
+}
+
 double BeliefProgram::Reward(const Belief& b) const {
   switch (task_.kind) {
     case TaskKind::kGoal: return GoalProbability(b);
-    case TaskKind::kLiteralReward: {
-      double sum = 0;
-      for (const TaskLiteral& l : literals_) sum += l.positive ? b[l.index] : 1 - b[l.index];
-      return sum;
-    }
+    case TaskKind::kLiteralReward: return ExpectedLiterals(b);
     case TaskKind::kMaximize:
       return function_ == kNoIndex ? 0 : b[function_] * b[function_defined_];
   }

@@ -56,6 +56,8 @@ class BeliefProgram {
   double Reward(const Belief& b) const;
   // P(every goal literal), for kGoal and kLiteralReward (the product of marginals); 0 otherwise.
   double GoalProbability(const Belief& b) const;
+  // The expected number of goal literals that hold (the sum of their marginals).
+  double ExpectedLiterals(const Belief& b) const;
 
  private:
   void DeriveConjunction(const CompiledBody& body, Belief& b) const;

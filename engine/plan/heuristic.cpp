@@ -1,6 +1,7 @@
 #include "engine/plan/heuristic.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/core/tuples.h"
 #include "engine/plan/compiled_body.h"
@@ -162,11 +163,12 @@ double AdditiveHeuristic::Estimate(const Belief& b) const {
       if (cost >= kInf) continue;
       for (const GroundOutcome& o : g.outcomes) {
         if (o.probability <= 0) continue;
+        const double step = cost + 1;
         for (const GroundLiteral& x : o.changes) {
           if (x.relation != Relation::kTrue && x.relation != Relation::kFalse) continue;
           double& slot = x.relation == Relation::kTrue ? c.when_true[x.index] : c.when_false[x.index];
-          if (cost + 1 < slot) {
-            slot = cost + 1;
+          if (step < slot - 1e-12) {
+            slot = step;
             changed = true;
           }
         }

@@ -1,12 +1,13 @@
 // The additive heuristic h_add (Bonet & Geffner 2001, "Planning as heuristic search") on the
-// ground rules: how many actions the goal is from a state when every non-noise outcome is an
-// action of its own and nothing is ever undone (delete relaxation). PRADA uses it to choose
+// ground rules: how far the goal is from a state when every non-noise outcome is an action of
+// its own and nothing is ever undone (delete relaxation); an outcome of probability p costs
+// 1 − ln p, so that a step that rarely works counts as several. PRADA uses it to choose
 // among sampled sequences when none reaches the goal within the horizon (prada.h), so that an
 // agent whose goal lies beyond the horizon still moves towards it.
 //
 // Costs are kept for both values of every atom (0 for the value it has), then relaxed to a
 // fixed point: a ground rule costs the sum of its context literals' costs, and each outcome
-// gives the atoms it sets that cost plus one. Derived literals cost what their definitions
+// gives the atoms it sets that cost plus its own. Derived literals cost what their definitions
 // need: All — the sum over assignments of the body's costs (falsified: the cheapest literal to
 // falsify), Exists — the cheapest assignment (falsified: a sum). Closures, counts and
 // functions are 0 when they already hold as wanted, else 1; comparisons are free. The estimate

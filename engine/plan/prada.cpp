@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -18,7 +20,15 @@ namespace rulelab::plan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// How many distinct leaves the heuristic fallback estimates at most (besides the hint's).
+constexpr size_t kFallbackCandidates = 48;
 double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string Rounded(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", x);
+  return buf;
+}
 
 struct Sequence {
   std::vector<int> actions;
@@ -217,8 +227,9 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     return result;
   }
 
-  // libPRADA's "good old plans": the hint, and the hint without its first, its second, or both.
-  // The agent passes its whole previous plan: the first variant retries an action that failed.
+  // libPRADA's "good old plans": the hint without its first action, the hint, and the hint
+  // without its second or its first two. The agent passes its whole previous plan, so the
+  // second variant retries an action that failed.
   std::vector<std::vector<int>> fixed;
   {
     std::vector<int> h;
@@ -234,8 +245,10 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
       }
       if (!v.empty() && std::find(fixed.begin(), fixed.end(), v) == fixed.end()) fixed.push_back(std::move(v));
     };
-    drop({});
+    // The plan carried on first, so that ties go to progress, not to repeating an action
+    // that did nothing; then the plan again (its first action failed), then libPRADA's others.
     drop({0});
+    drop({});
     drop({1});
     drop({0, 1});
   }
@@ -298,14 +311,28 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     // Nothing reaches the goal: the sequence that ends closest to it (ties: larger value,
     // then the lower sample index).
     const AdditiveHeuristic& h = *heuristic;
-    // Leaves that look alike to the heuristic are estimated once.
-    std::map<std::vector<uint64_t>, size_t> distinct;
-    std::vector<size_t> of(samples.size());
-    std::vector<size_t> representative;
+    // Leaves that look alike to the heuristic are estimated once, and only the hint's and the
+    // kFallbackCandidates leaves with the most goal literals expected (a cheap first cut) are
+    // estimated at all.
+    std::vector<size_t> order;
     for (size_t i = 0; i < samples.size(); ++i) {
-      if (samples[i].actions.empty()) continue;
+      if (!samples[i].actions.empty()) order.push_back(i);
+    }
+    std::vector<double> expected(samples.size(), 0);
+    for (size_t i : order) expected[i] = program.ExpectedLiterals(samples[i].leaf);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      const bool ha = a < fixed.size(), hb = b < fixed.size();
+      return ha != hb ? ha : expected[a] > expected[b];
+    });
+    std::map<std::vector<uint64_t>, size_t> distinct;
+    std::vector<size_t> of(samples.size(), SIZE_MAX);
+    std::vector<size_t> representative;
+    for (size_t i : order) {
       auto [it, added] = distinct.emplace(h.Key(samples[i].leaf), representative.size());
-      if (added) representative.push_back(i);
+      if (added) {
+        if (representative.size() >= kFallbackCandidates + fixed.size()) continue;
+        representative.push_back(i);
+      }
       of[i] = it->second;
     }
     std::vector<double> distinct_estimate(representative.size());
@@ -316,7 +343,7 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     });
     std::vector<double> estimate(samples.size(), AdditiveHeuristic::kUnreachable);
     for (size_t i = 0; i < samples.size(); ++i) {
-      if (!samples[i].actions.empty()) estimate[i] = distinct_estimate[of[i]];
+      if (of[i] != SIZE_MAX && of[i] < distinct_estimate.size()) estimate[i] = distinct_estimate[of[i]];
     }
     // The least estimate; ties: the larger value, then the lower sample index (so a hint,
     // sample 0, wins ties and the agent keeps to its plan).
@@ -332,9 +359,8 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
       best = samples[k];
       fallback = true;
       result.reason = "no sampled sequence reaches the goal within " + std::to_string(horizon) +
-                      " steps; following the one that ends closest to it (h_add " +
-                      std::to_string(static_cast<int>(estimate[k])) + " from " +
-                      std::to_string(static_cast<int>(h.Estimate(start.belief))) + ")";
+                      " steps; following the one that ends closest to it (h_add " + Rounded(estimate[k]) + " from " +
+                      Rounded(h.Estimate(start.belief)) + ")";
     }
   }
   if (best.actions.empty()) {
