@@ -48,7 +48,8 @@ struct PlannerParameters {
   // additive heuristic (heuristic.h); false: no action.
   bool heuristic_fallback = true;
   // When no sequence counts, search on the most likely outcomes for a plan to the goal (search.h),
-  // expanding at most this many states (0: never), and take it when PRADA values it above 0.
+  // expanding at most this many states (0: never; fewer in models of over 200 ground rules:
+  // 40,000 / ground rules, at least 16), and take it when PRADA values it above 0.
   int search_expansions = 200;
   // When no sequence counts, sample again with twice the horizon, up to this many actions
   // (0: never), before falling back.

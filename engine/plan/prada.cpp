@@ -22,6 +22,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 // How many distinct leaves the heuristic fallback estimates at most (besides the hint's).
 constexpr size_t kFallbackCandidates = 48;
+// Search expands at most kSearchWork / ground rules states (and at least 16), so that it costs
+// about as much in a large model as in a small one.
+constexpr size_t kSearchWork = 40000;
 double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string Rounded(double x) {
@@ -291,7 +294,10 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
   }
   if (best.actions.empty() && goal_task && params_.search_expansions > 0 && !unreachable) {
     const AdditiveHeuristic& h = *heuristic;
-    RULELAB_ASSIGN_OR_RETURN(auto found, SearchPlan(m, program, h, state, task, params_.search_expansions,
+    // Each expansion costs about one pass over the ground rules: large models expand fewer.
+    const int expansions = std::min(params_.search_expansions,
+                                    std::max(16, static_cast<int>(kSearchWork / std::max<size_t>(1, m.rules().size()))));
+    RULELAB_ASSIGN_OR_RETURN(auto found, SearchPlan(m, program, h, state, task, expansions,
                                                     std::max(32, 4 * params_.horizon)));
     if (found && !found->empty()) {
       Sequence s;
