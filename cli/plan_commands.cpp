@@ -48,6 +48,8 @@ void AddPlannerOptions(CLI::App* cmd, PlanOptions& o) {
                   "PRADA: states a search on the most likely outcomes may expand when nothing reaches the goal (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000));
+  cmd->add_flag("!--no-heuristic-fallback", o.params.heuristic_fallback,
+               "PRADA: when nothing reaches the goal, give no action rather than follow the sequence closest to it");
   cmd->add_option("--uct-c", o.params.uct_c, "UCT: exploration constant")->capture_default_str();
   cmd->add_option("--noise-penalty", o.params.noise_penalty, "UCT: value factor after a noise outcome")->capture_default_str();
 }

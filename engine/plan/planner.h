@@ -32,7 +32,8 @@ struct PlannerParameters {
   int horizon = 4;         // actions looked ahead
   double discount = 0.95;  // of rewards per step
   int samples = 500;       // PRADA: action sequences; UCT: episodes (libPRADA's num_samples / numEpisodes)
-  double budget_ms = 0;    // > 0: plan for this long instead of `samples` (not deterministic)
+  double budget_ms = 0;    // > 0: plan for about this long instead of `samples` (not deterministic):
+                           // sampling takes 60 % of it, search and the heuristic stop at its end
   int threads = 1;         // PRADA: sequences evaluated in parallel (results do not depend on it)
 
   // PRADA / A-PRADA (Lang & Toussaint 2010, §4).

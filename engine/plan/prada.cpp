@@ -25,6 +25,8 @@ constexpr size_t kFallbackCandidates = 48;
 // Search expands at most kSearchWork / ground rules states (and at least 16), so that it costs
 // about as much in a large model as in a small one.
 constexpr size_t kSearchWork = 40000;
+// With a time budget, sampling takes this share of it; search and the heuristic the rest.
+constexpr double kSamplingShare = 0.6;
 double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string Rounded(double x) {
@@ -170,7 +172,7 @@ std::vector<Sequence> SampleSequences(const BeliefProgram& program, const Start&
         samples[index] = samplers[static_cast<size_t>(worker)].Run(rng, index < fixed.size() ? fixed[index] : kNone);
       }
     });
-    if (!timed || SecondsSince(t0) * 1e3 >= p.budget_ms) break;
+    if (!timed || SecondsSince(t0) * 1e3 >= kSamplingShare * p.budget_ms) break;
   }
   return samples;
 }
@@ -285,6 +287,10 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     horizon = std::min(2 * horizon, params_.max_horizon);
   }
   bool fallback = false;
+  // With a time budget, search and the heuristic stop when it is spent too.
+  const bool timed = params_.budget_ms > 0;
+  const Clock::time_point deadline =
+      timed ? t0 + std::chrono::microseconds(static_cast<int64_t>(params_.budget_ms * 1e3)) : Clock::time_point::max();
   // No relaxed plan reaches the goal: neither search nor the heuristic can help.
   std::optional<AdditiveHeuristic> heuristic;
   bool unreachable = false;
@@ -292,13 +298,13 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     heuristic.emplace(m, task);
     unreachable = heuristic->Estimate(start.belief) >= AdditiveHeuristic::kUnreachable;
   }
-  if (best.actions.empty() && goal_task && params_.search_expansions > 0 && !unreachable) {
+  if (best.actions.empty() && goal_task && params_.search_expansions > 0 && !unreachable && Clock::now() < deadline) {
     const AdditiveHeuristic& h = *heuristic;
     // Each expansion costs about one pass over the ground rules: large models expand fewer.
     const int expansions = std::min(params_.search_expansions,
                                     std::max(16, static_cast<int>(kSearchWork / std::max<size_t>(1, m.rules().size()))));
     RULELAB_ASSIGN_OR_RETURN(auto found, SearchPlan(m, program, h, state, task, expansions,
-                                                    std::max(32, 4 * params_.horizon)));
+                                                    std::max(32, 4 * params_.horizon), deadline));
     if (found && !found->empty()) {
       Sequence s;
       s.actions = std::move(*found);
@@ -341,12 +347,19 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
       }
       of[i] = it->second;
     }
-    std::vector<double> distinct_estimate(representative.size());
-    ParallelFor(static_cast<int>(representative.size()), std::max(1, params_.threads), [&](int begin, int end, int) {
-      for (int i = begin; i < end; ++i) {
-        distinct_estimate[static_cast<size_t>(i)] = h.Estimate(samples[representative[static_cast<size_t>(i)]].leaf);
+    std::vector<double> distinct_estimate(representative.size(), AdditiveHeuristic::kUnreachable);
+    if (timed) {
+      // With a time budget: in order of promise, until the time is up (at least one).
+      for (size_t i = 0; i < representative.size() && (i == 0 || Clock::now() < deadline); ++i) {
+        distinct_estimate[i] = h.Estimate(samples[representative[i]].leaf);
       }
-    });
+    } else {
+      ParallelFor(static_cast<int>(representative.size()), std::max(1, params_.threads), [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) {
+          distinct_estimate[static_cast<size_t>(i)] = h.Estimate(samples[representative[static_cast<size_t>(i)]].leaf);
+        }
+      });
+    }
     std::vector<double> estimate(samples.size(), AdditiveHeuristic::kUnreachable);
     for (size_t i = 0; i < samples.size(); ++i) {
       if (of[i] != SIZE_MAX && of[i] < distinct_estimate.size()) estimate[i] = distinct_estimate[of[i]];

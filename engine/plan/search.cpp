@@ -19,7 +19,8 @@ struct SearchNode {
 
 Result<std::optional<std::vector<int>>> SearchPlan(const GroundModel& m, const BeliefProgram& program,
                                                    const AdditiveHeuristic& h, const State& start, const Task& task,
-                                                   int max_expansions, int max_length) {
+                                                   int max_expansions, int max_length,
+                                                   std::chrono::steady_clock::time_point deadline) {
   std::vector<SearchNode> nodes{{start, -1, -1, 0}};
   std::unordered_map<uint64_t, std::vector<int>> seen{{start.Hash(), {0}}};
   // (parent's h, length, order of generation): the smallest first.
@@ -27,7 +28,9 @@ Result<std::optional<std::vector<int>>> SearchPlan(const GroundModel& m, const B
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   open.emplace(0.0, 0, 0);
   const Vocabulary& v = m.vocabulary();
+  const bool timed = deadline != std::chrono::steady_clock::time_point::max();
   for (int expanded = 0; !open.empty() && expanded < max_expansions; ++expanded) {
+    if (timed && expanded % 4 == 3 && std::chrono::steady_clock::now() >= deadline) break;
     const int id = std::get<2>(open.top());
     open.pop();
     RULELAB_ASSIGN_OR_RETURN(Facts facts, Facts::Derive(v, nodes[static_cast<size_t>(id)].state));

@@ -10,6 +10,7 @@
 // beliefs like any sampled sequence; it is not trusted for being found.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -18,9 +19,11 @@
 namespace rulelab::plan {
 
 // The ground actions (indices into m.actions()) from `start` to a state where `task` is done,
-// or nullopt when none was found within the limits. Fails only on a state that does not fit.
-Result<std::optional<std::vector<int>>> SearchPlan(const GroundModel& m, const BeliefProgram& program,
-                                                   const AdditiveHeuristic& h, const State& start, const Task& task,
-                                                   int max_expansions, int max_length);
+// or nullopt when none was found within the limits (expansions, plan length, and the deadline:
+// for a planner with a time budget). Fails only on a state that does not fit.
+Result<std::optional<std::vector<int>>> SearchPlan(
+    const GroundModel& m, const BeliefProgram& program, const AdditiveHeuristic& h, const State& start,
+    const Task& task, int max_expansions, int max_length,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 }  // namespace rulelab::plan
