@@ -12,18 +12,6 @@ namespace rulelab::plan {
 
 namespace {
 
-bool CompareValue(Relation r, double v, double bound) {
-  switch (r) {
-    case Relation::kEqual: return v == bound;
-    case Relation::kLess: return v < bound;
-    case Relation::kLessEqual: return v <= bound;
-    case Relation::kGreater: return v > bound;
-    case Relation::kGreaterEqual: return v >= bound;
-    case Relation::kAnyValue: return true;
-    default: return false;
-  }
-}
-
 double ClampToRange(const Symbol& s, double v) {
   if (s.range != SymbolRange::kIntegerSet || s.range_values.empty()) return v;
   const auto [lo, hi] = std::minmax_element(s.range_values.begin(), s.range_values.end());

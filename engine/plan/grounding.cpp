@@ -7,8 +7,6 @@
 
 namespace rulelab::plan {
 
-namespace {
-
 bool CompareValue(Relation r, double v, double bound) {
   switch (r) {
     case Relation::kEqual: return v == bound;
@@ -20,6 +18,8 @@ bool CompareValue(Relation r, double v, double bound) {
     default: return false;
   }
 }
+
+namespace {
 
 // A predicate literal's truth in `facts` under `b`; an atom over an object that is not in the
 // state is false (as in ContextMatcher).

@@ -37,6 +37,10 @@ namespace rulelab::plan {
 
 inline constexpr uint32_t kNoIndex = UINT32_MAX;
 
+// Whether value `v` satisfies the comparison `r` with `bound` (=, <, <=, >, >=, =? as in rule
+// contexts); false for the relations that are not comparisons.
+bool CompareValue(Relation r, double v, double bound);
+
 // Where a symbol's table lies in a flat belief vector.
 struct TableLayout {
   uint32_t base = kNoIndex;     // first entry; kNoIndex for action symbols

@@ -1,5 +1,6 @@
 #include "engine/plan/planner.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "engine/plan/prada.h"
@@ -45,6 +46,19 @@ Status ValidateParameters(const PlannerParameters& p) {
 std::unique_ptr<Planner> MakePlanner(const Vocabulary& v, const RuleSet& rules, const PlannerParameters& p) {
   if (p.kind == PlannerKind::kUct) return std::make_unique<UctPlanner>(v, rules, p);
   return std::make_unique<PradaPlanner>(v, rules, p);
+}
+
+Result<std::shared_ptr<const GroundModel>> GroundForPlanning(GroundingCache& cache, const Vocabulary& v,
+                                                             const RuleSet& rules, const State& state,
+                                                             PlanStatistics& stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const uint64_t misses = cache.misses();
+  RULELAB_ASSIGN_OR_RETURN(std::shared_ptr<const GroundModel> model, cache.Get(v, rules, state));
+  stats.grounding_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats.grounding_cached = cache.misses() == misses;
+  stats.ground_actions = model->actions().size();
+  stats.ground_rules = model->rules().size();
+  return model;
 }
 
 uint64_t MixSeed(uint64_t seed, uint64_t index) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/logic/rule.h"
+#include "engine/plan/grounding.h"
 #include "engine/plan/task.h"
 
 namespace rulelab::plan {
@@ -105,6 +106,12 @@ class Planner {
 
 // REQUIRES: ValidateParameters(p).ok(); the vocabulary outlives the planner.
 std::unique_ptr<Planner> MakePlanner(const Vocabulary& v, const RuleSet& rules, const PlannerParameters& p);
+
+// The first step of every planner: the ground model of `state` from `cache`, with the grounding
+// figures written into `stats`.
+Result<std::shared_ptr<const GroundModel>> GroundForPlanning(GroundingCache& cache, const Vocabulary& v,
+                                                             const RuleSet& rules, const State& state,
+                                                             PlanStatistics& stats);
 
 // A seed for sub-task `index` of seed `seed` (splitmix64 of both): per-sample generators,
 // per-episode and per-decision seeds.

@@ -205,13 +205,9 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
                                       const std::vector<GroundAtom>& hint) {
   const auto t0 = Clock::now();
   PlanResult result;
-  const uint64_t misses = cache_.misses();
-  RULELAB_ASSIGN_OR_RETURN(std::shared_ptr<const GroundModel> model, cache_.Get(*vocabulary_, rules_, state));
-  result.stats.grounding_seconds = SecondsSince(t0);
-  result.stats.grounding_cached = cache_.misses() == misses;
+  RULELAB_ASSIGN_OR_RETURN(std::shared_ptr<const GroundModel> model,
+                           GroundForPlanning(cache_, *vocabulary_, rules_, state, result.stats));
   const GroundModel& m = *model;
-  result.stats.ground_actions = m.actions().size();
-  result.stats.ground_rules = m.rules().size();
 
   const BeliefProgram program(m, task);
   Start start;

@@ -168,12 +168,8 @@ Result<PlanResult> UctPlanner::Plan(const State& state, const Task& task, uint64
                                     const std::vector<GroundAtom>&) {
   const auto t0 = Clock::now();
   PlanResult result;
-  const uint64_t misses = cache_.misses();
-  RULELAB_ASSIGN_OR_RETURN(std::shared_ptr<const GroundModel> model, cache_.Get(*vocabulary_, rules_, state));
-  result.stats.grounding_seconds = SecondsSince(t0);
-  result.stats.grounding_cached = cache_.misses() == misses;
-  result.stats.ground_actions = model->actions().size();
-  result.stats.ground_rules = model->rules().size();
+  RULELAB_ASSIGN_OR_RETURN(std::shared_ptr<const GroundModel> model,
+                           GroundForPlanning(cache_, *vocabulary_, rules_, state, result.stats));
   result.stats.horizon = params_.horizon;
 
   Search search(*model, task, params_);
