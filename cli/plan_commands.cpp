@@ -275,12 +275,15 @@ void AddSolveCommand(CLI::App& app) {
                        {"success_rate", s.success_rate},
                        {"mean_steps", s.mean_steps},
                        {"plan_ms", {{"median", s.plan_ms_median}, {"p90", s.plan_ms_p90}}},
+                       {"plan_cpu_ms", {{"median", s.plan_cpu_ms_median}, {"p90", s.plan_cpu_ms_p90}}},
                        {"decisions", s.decisions}};
       std::printf("%s\n", out.dump().c_str());
       return;
     }
-    std::printf("\nsolved %d / %d (%.1f %%), %.2f steps per episode, planning %.3f ms median, %.3f ms p90 (%zu calls)\n",
-                s.successes, s.episodes, 100 * s.success_rate, s.mean_steps, s.plan_ms_median, s.plan_ms_p90, s.decisions);
+    std::printf("\nsolved %d / %d (%.1f %%), %.2f steps per episode, planning %.3f ms median, %.3f ms p90 (%zu calls; "
+                "CPU %.3f / %.3f ms)\n",
+                s.successes, s.episodes, 100 * s.success_rate, s.mean_steps, s.plan_ms_median, s.plan_ms_p90, s.decisions,
+                s.plan_cpu_ms_median, s.plan_cpu_ms_p90);
   });
 }
 

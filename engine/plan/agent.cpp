@@ -2,12 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 #include "engine/logic/prediction.h"
 
 namespace rulelab::plan {
 
 namespace {
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // Seeds per episode: the shuffle walk, the task draw, the acting and the planning.
 enum Stream : uint64_t { kWalk = 1, kTask = 2, kAct = 3, kPlan = 4 };
@@ -110,7 +117,10 @@ Result<StepRecord> Agent::Step() {
   bool have_action = false;
   if (!explore) {
     const uint64_t seed = MixSeed(EpisodeSeed(params_.seed, episode_.index, kPlan), static_cast<uint64_t>(r.step));
+    const double cpu0 = ThreadCpuSeconds();
     RULELAB_ASSIGN_OR_RETURN(PlanResult plan, planner_->Plan(world_->state(), task_, seed, hint_));
+    r.plan_cpu_seconds = ThreadCpuSeconds() - cpu0;
+    episode_.plan_cpu_seconds.push_back(r.plan_cpu_seconds);
     r.plan_seconds = plan.stats.seconds;
     r.value = plan.value;
     r.reason = plan.reason;
@@ -160,25 +170,29 @@ Result<EpisodeRecord> Agent::RunEpisode() {
 SolveSummary Summarize(const std::vector<EpisodeRecord>& episodes) {
   SolveSummary s;
   s.episodes = static_cast<int>(episodes.size());
-  std::vector<double> ms;
+  std::vector<double> ms, cpu;
   double steps = 0;
   for (const EpisodeRecord& e : episodes) {
     s.successes += e.success ? 1 : 0;
     steps += e.steps;
     for (double t : e.plan_seconds) ms.push_back(t * 1e3);
+    for (double t : e.plan_cpu_seconds) cpu.push_back(t * 1e3);
   }
   if (s.episodes > 0) {
     s.success_rate = static_cast<double>(s.successes) / s.episodes;
     s.mean_steps = steps / s.episodes;
   }
   s.decisions = ms.size();
-  if (!ms.empty()) {
-    std::sort(ms.begin(), ms.end());
-    // Nearest rank: the smallest value with at least q of the values at or below it.
-    auto rank = [&](double q) { return ms[static_cast<size_t>(std::max(1.0, std::ceil(q * ms.size()))) - 1]; };
-    s.plan_ms_median = rank(0.5);
-    s.plan_ms_p90 = rank(0.9);
-  }
+  // Nearest rank: the smallest value with at least q of the values at or below it.
+  auto rank = [](std::vector<double>& v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<size_t>(std::max(1.0, std::ceil(q * static_cast<double>(v.size())))) - 1];
+  };
+  s.plan_ms_median = rank(ms, 0.5);
+  s.plan_ms_p90 = rank(ms, 0.9);
+  s.plan_cpu_ms_median = rank(cpu, 0.5);
+  s.plan_cpu_ms_p90 = rank(cpu, 0.9);
   return s;
 }
 

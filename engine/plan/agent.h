@@ -68,6 +68,7 @@ struct StepRecord {
   std::vector<GroundAtom> plan;  // the planner's sequence (empty for random steps)
   double value = 0;              // the planner's value estimate
   double plan_seconds = 0;       // time of the planner call (0 when it was not called)
+  double plan_cpu_seconds = 0;   // CPU time of the calling thread in it (its own threads not counted)
   std::string reason;            // why the planner had no action
   Experience experience;
   bool done = false;             // the task is done after this step
@@ -82,7 +83,8 @@ struct EpisodeRecord {
   bool over = false;
   std::vector<GroundAtom> actions;
   std::vector<DecisionKind> decisions;
-  std::vector<double> plan_seconds;  // per planner call
+  std::vector<double> plan_seconds;      // per planner call
+  std::vector<double> plan_cpu_seconds;  // per planner call, the calling thread's CPU time
 };
 
 class Agent {
@@ -130,8 +132,10 @@ struct SolveSummary {
   double success_rate = 0;
   double mean_steps = 0;     // over all episodes (a failed one counts its max_steps)
   size_t decisions = 0;      // planner calls
-  double plan_ms_median = 0; // per planner call
+  double plan_ms_median = 0; // per planner call, wall clock
   double plan_ms_p90 = 0;
+  double plan_cpu_ms_median = 0;  // the same in CPU time: what a shared machine's load does not inflate
+  double plan_cpu_ms_p90 = 0;
 };
 SolveSummary Summarize(const std::vector<EpisodeRecord>& episodes);
 

@@ -98,7 +98,7 @@ rulelab_cli_test(NAME plan_goal_and_reward_file EXIT 2 STREAM stderr
   MATCH "excludes"
   ARGS plan ${demo_plan} --goal "on(66 69)" --reward-file ${bad}/demo_reward.dat)
 rulelab_cli_test(NAME solve_slippery EXIT 0
-  MATCH "^\\{\"decisions\":[0-9]+,\"episodes\":5,\"mean_steps\":[0-9.]+,\"plan_ms\":\\{\"median\":[0-9.e-]+,\"p90\":[0-9.e-]+\\},\"success_rate\":[0-9.]+,\"successes\":[0-9]\\}"
+  MATCH "^\\{\"decisions\":[0-9]+,\"episodes\":5,\"mean_steps\":[0-9.]+,\"plan_cpu_ms\":\\{[^}]+\\},\"plan_ms\":\\{\"median\":[0-9.e-]+,\"p90\":[0-9.e-]+\\},\"success_rate\":[0-9.]+,\"successes\":[0-9]\\}"
   ARGS solve --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --task tower:3 --true-rules --episodes 5 --max-steps 20 --seed 1 --json)
 rulelab_cli_test(NAME solve_desk_true_rules EXIT 2 STREAM stderr
   MATCH "only a rules world has true rules"
