@@ -177,6 +177,89 @@ std::vector<Sequence> SampleSequences(const BeliefProgram& program, const Start&
   return samples;
 }
 
+// libPRADA's "good old plans": the hint without its first action, the hint, and the hint
+// without its second or its first two, as ground action indices. The agent passes its whole
+// previous plan, so the second variant retries an action that failed; the plan carried on comes
+// first so that ties go to progress, not to repeating an action that did nothing.
+std::vector<std::vector<int>> HintVariants(const GroundModel& m, const std::vector<GroundAtom>& hint) {
+  std::vector<std::vector<int>> fixed;
+  std::vector<int> h;
+  for (const GroundAtom& a : hint) {
+    const int i = m.FindAction(a);
+    if (i < 0) break;
+    h.push_back(i);
+  }
+  auto drop = [&](std::initializer_list<size_t> positions) {
+    std::vector<int> v;
+    for (size_t i = 0; i < h.size(); ++i) {
+      if (std::find(positions.begin(), positions.end(), i) == positions.end()) v.push_back(h[i]);
+    }
+    if (!v.empty() && std::find(fixed.begin(), fixed.end(), v) == fixed.end()) fixed.push_back(std::move(v));
+  };
+  drop({0});
+  drop({});
+  drop({1});
+  drop({0, 1});
+  return fixed;
+}
+
+// The sample whose last belief is closest to the goal by h_add (ties: the larger value, then
+// the lower index, so that a hint wins ties and the agent keeps to its plan); samples.size() when
+// none is estimated. Leaves that look alike to the heuristic are estimated once, and only the
+// hints' and the kFallbackCandidates leaves with the most goal literals expected (a cheap first
+// cut) are estimated at all; with a deadline, in that order until it passes. `estimate` receives
+// every sample's estimate (kUnreachable where none was made).
+size_t ClosestByHeuristic(const BeliefProgram& program, const AdditiveHeuristic& h, const std::vector<Sequence>& samples,
+                          size_t hints, int threads, std::optional<Clock::time_point> deadline,
+                          std::vector<double>& estimate) {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (!samples[i].actions.empty()) order.push_back(i);
+  }
+  std::vector<double> expected(samples.size(), 0);
+  for (size_t i : order) expected[i] = program.ExpectedLiterals(samples[i].leaf);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const bool ha = a < hints, hb = b < hints;
+    return ha != hb ? ha : expected[a] > expected[b];
+  });
+  std::map<std::vector<uint64_t>, size_t> distinct;
+  std::vector<size_t> of(samples.size(), SIZE_MAX);
+  std::vector<size_t> representative;
+  for (size_t i : order) {
+    auto [it, added] = distinct.emplace(h.Key(samples[i].leaf), representative.size());
+    if (added) {
+      if (representative.size() >= kFallbackCandidates + hints) continue;
+      representative.push_back(i);
+    }
+    of[i] = it->second;
+  }
+  std::vector<double> distinct_estimate(representative.size(), AdditiveHeuristic::kUnreachable);
+  if (deadline) {
+    for (size_t i = 0; i < representative.size() && (i == 0 || Clock::now() < *deadline); ++i) {
+      distinct_estimate[i] = h.Estimate(samples[representative[i]].leaf);
+    }
+  } else {
+    ParallelFor(static_cast<int>(representative.size()), std::max(1, threads), [&](int begin, int end, int) {
+      for (int i = begin; i < end; ++i) {
+        distinct_estimate[static_cast<size_t>(i)] = h.Estimate(samples[representative[static_cast<size_t>(i)]].leaf);
+      }
+    });
+  }
+  estimate.assign(samples.size(), AdditiveHeuristic::kUnreachable);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (of[i] != SIZE_MAX && of[i] < distinct_estimate.size()) estimate[i] = distinct_estimate[of[i]];
+  }
+  size_t k = samples.size();
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (estimate[i] >= AdditiveHeuristic::kUnreachable) continue;
+    if (k == samples.size() || estimate[i] < estimate[k] ||
+        (estimate[i] == estimate[k] && samples[i].value > samples[k].value)) {
+      k = i;
+    }
+  }
+  return k;
+}
+
 }  // namespace
 
 double SequenceValue(const BeliefProgram& program, const Belief& start, const std::vector<int>& actions,
@@ -228,31 +311,7 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     return result;
   }
 
-  // libPRADA's "good old plans": the hint without its first action, the hint, and the hint
-  // without its second or its first two. The agent passes its whole previous plan, so the
-  // second variant retries an action that failed.
-  std::vector<std::vector<int>> fixed;
-  {
-    std::vector<int> h;
-    for (const GroundAtom& a : hint) {
-      const int i = m.FindAction(a);
-      if (i < 0) break;
-      h.push_back(i);
-    }
-    auto drop = [&](std::initializer_list<size_t> positions) {
-      std::vector<int> v;
-      for (size_t i = 0; i < h.size(); ++i) {
-        if (std::find(positions.begin(), positions.end(), i) == positions.end()) v.push_back(h[i]);
-      }
-      if (!v.empty() && std::find(fixed.begin(), fixed.end(), v) == fixed.end()) fixed.push_back(std::move(v));
-    };
-    // The plan carried on first, so that ties go to progress, not to repeating an action
-    // that did nothing; then the plan again (its first action failed), then libPRADA's others.
-    drop({0});
-    drop({});
-    drop({1});
-    drop({0, 1});
-  }
+  const std::vector<std::vector<int>> fixed = HintVariants(m, hint);
   // A sequence counts when it beats changing nothing: for a goal, when P(goal) exceeds
   // min_goal_probability at some step; for other rewards, when its value beats the idle value.
   const bool goal_task = task.kind == TaskKind::kGoal;
@@ -316,60 +375,10 @@ Result<PlanResult> PradaPlanner::Plan(const State& state, const Task& task, uint
     }
   }
   if (best.actions.empty() && goal_task && params_.heuristic_fallback && !unreachable) {
-    // Nothing reaches the goal: the sequence that ends closest to it (ties: larger value,
-    // then the lower sample index).
     const AdditiveHeuristic& h = *heuristic;
-    // Leaves that look alike to the heuristic are estimated once, and only the hint's and the
-    // kFallbackCandidates leaves with the most goal literals expected (a cheap first cut) are
-    // estimated at all.
-    std::vector<size_t> order;
-    for (size_t i = 0; i < samples.size(); ++i) {
-      if (!samples[i].actions.empty()) order.push_back(i);
-    }
-    std::vector<double> expected(samples.size(), 0);
-    for (size_t i : order) expected[i] = program.ExpectedLiterals(samples[i].leaf);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-      const bool ha = a < fixed.size(), hb = b < fixed.size();
-      return ha != hb ? ha : expected[a] > expected[b];
-    });
-    std::map<std::vector<uint64_t>, size_t> distinct;
-    std::vector<size_t> of(samples.size(), SIZE_MAX);
-    std::vector<size_t> representative;
-    for (size_t i : order) {
-      auto [it, added] = distinct.emplace(h.Key(samples[i].leaf), representative.size());
-      if (added) {
-        if (representative.size() >= kFallbackCandidates + fixed.size()) continue;
-        representative.push_back(i);
-      }
-      of[i] = it->second;
-    }
-    std::vector<double> distinct_estimate(representative.size(), AdditiveHeuristic::kUnreachable);
-    if (timed) {
-      // With a time budget: in order of promise, until the time is up (at least one).
-      for (size_t i = 0; i < representative.size() && (i == 0 || Clock::now() < deadline); ++i) {
-        distinct_estimate[i] = h.Estimate(samples[representative[i]].leaf);
-      }
-    } else {
-      ParallelFor(static_cast<int>(representative.size()), std::max(1, params_.threads), [&](int begin, int end, int) {
-        for (int i = begin; i < end; ++i) {
-          distinct_estimate[static_cast<size_t>(i)] = h.Estimate(samples[representative[static_cast<size_t>(i)]].leaf);
-        }
-      });
-    }
-    std::vector<double> estimate(samples.size(), AdditiveHeuristic::kUnreachable);
-    for (size_t i = 0; i < samples.size(); ++i) {
-      if (of[i] != SIZE_MAX && of[i] < distinct_estimate.size()) estimate[i] = distinct_estimate[of[i]];
-    }
-    // The least estimate; ties: the larger value, then the lower sample index (so a hint,
-    // sample 0, wins ties and the agent keeps to its plan).
-    size_t k = samples.size();
-    for (size_t i = 0; i < samples.size(); ++i) {
-      if (estimate[i] >= AdditiveHeuristic::kUnreachable) continue;
-      if (k == samples.size() || estimate[i] < estimate[k] ||
-          (estimate[i] == estimate[k] && samples[i].value > samples[k].value)) {
-        k = i;
-      }
-    }
+    std::vector<double> estimate;
+    const size_t k = ClosestByHeuristic(program, h, samples, fixed.size(), params_.threads,
+                                        timed ? std::optional<Clock::time_point>(deadline) : std::nullopt, estimate);
     if (k < samples.size()) {
       best = samples[k];
       fallback = true;
