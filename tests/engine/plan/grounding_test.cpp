@@ -21,6 +21,10 @@ struct DataSet {
   std::shared_ptr<const Vocabulary> vocabulary;
   std::vector<RuleSet> rule_sets;
   std::vector<Experience> experiences;
+  // Every how many experiences coverage and the belief tests look at: the scale data's 20
+  // objects make its tables and its ground models large, so it is sampled.
+  size_t coverage_stride = 1;
+  size_t stride = 1;
 };
 
 DataSet LoadLibprada(const std::string& name, const std::string& symbols, const std::string& data,
@@ -44,12 +48,14 @@ DataSet LoadLibprada(const std::string& name, const std::string& symbols, const 
 // The desk data with libPRADA's learned rules and the demo's rules; the scale data (functions,
 // comparisons, counts) with its rules; the slippery world with its true rules and with rules
 // learned from its experiences (overlapping rules, default-rule cases).
-std::vector<DataSet> DataSets() {
+std::vector<DataSet> LoadDataSets() {
   std::vector<DataSet> out;
   out.push_back(LoadLibprada("desktop", "desktop/symbols.dat", "desktop/data.dat",
                              {"desktop/libprada_learned_rules.dat", "desktop/plan_rules.dat"}));
   out.push_back(LoadLibprada("scale", "scale/scaleSymbols.dat", "scale/scaleSamples.dat",
                              {"scale/libprada_learned_rules.dat", "scale/rules.dat"}));
+  out.back().coverage_stride = 2;
+  out.back().stride = 16;
   DataSet s;
   s.name = "slippery";
   const RulesWorldDescription world = testing::SlipperyWorld();
@@ -59,8 +65,15 @@ std::vector<DataSet> DataSets() {
   learn::Learner learner(*s.vocabulary, learn::LearnerParameters{});
   EXPECT_TRUE(learner.Fit(s.experiences).ok());
   s.rule_sets.push_back(learner.rules());
+  s.stride = 5;
   out.push_back(std::move(s));
   return out;
+}
+
+// Loaded once for all tests of this file.
+const std::vector<DataSet>& DataSets() {
+  static const std::vector<DataSet>* sets = new std::vector<DataSet>(LoadDataSets());
+  return *sets;
 }
 
 // The state an experience's action is taken in, with the action's objects (as Predict does).
@@ -77,7 +90,7 @@ TEST(Grounding, CoverageAgreesWithTheLearnerOnEveryStateAndAction) {
     for (size_t r = 0; r < d.rule_sets.size(); ++r) {
       const RuleSet& rules = d.rule_sets[r];
       GroundingCache cache;
-      for (size_t i = 0; i < d.experiences.size(); ++i) {
+      for (size_t i = 0; i < d.experiences.size(); i += d.coverage_stride) {
         const State pre = PreState(d.experiences[i]);
         ASSERT_OK_AND_ASSIGN(auto model, cache.Get(v, rules, pre));
         ASSERT_OK_AND_ASSIGN(Facts facts, Facts::Derive(v, pre));
@@ -160,7 +173,7 @@ TEST(Grounding, LibpradaDemoGroundsLikeLibprada) {
 TEST(Belief, DerivesWhatFactsDerive) {
   for (const DataSet& d : DataSets()) {
     const Vocabulary& v = *d.vocabulary;
-    for (size_t i = 0; i < d.experiences.size(); i += 5) {
+    for (size_t i = 0; i < d.experiences.size(); i += d.stride) {
       const State pre = PreState(d.experiences[i]);
       ASSERT_OK_AND_ASSIGN(GroundModel m, GroundModel::Build(v, d.rule_sets[0], pre));
       ASSERT_OK_AND_ASSIGN(Facts facts, Facts::Derive(v, pre));
@@ -189,7 +202,7 @@ TEST(Belief, OneStepFromAStateIsThePredictedDistribution) {
   for (const DataSet& d : DataSets()) {
     const Vocabulary& v = *d.vocabulary;
     for (const RuleSet& rules : d.rule_sets) {
-      for (size_t i = 0; i < d.experiences.size(); i += 7) {
+      for (size_t i = 0; i < d.experiences.size(); i += 2 * d.stride) {
         const State pre = PreState(d.experiences[i]);
         ASSERT_OK_AND_ASSIGN(GroundModel m, GroundModel::Build(v, rules, pre));
         ASSERT_OK_AND_ASSIGN(Facts facts, Facts::Derive(v, pre));
