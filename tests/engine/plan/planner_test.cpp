@@ -203,7 +203,8 @@ TEST(Prada, TimeBudgetRunsAtLeastOneBatch) {
   PradaPlanner planner(p.v(), p.rules, params);
   const PlanResult r = MustPlan(planner, p.state, testing::Goal(p.v(), p.state, kDemoGoal), 1);
   EXPECT_GE(r.stats.samples, 16);
-  EXPECT_GE(r.stats.seconds, 0.004);
+  EXPECT_GE(r.stats.seconds, 0.6 * 0.005);  // sampling takes 60 % of the budget; here a plan is found
+  EXPECT_TRUE(r.action);
 }
 
 TEST(Prada, HintsAreTriedFirst) {
