@@ -17,7 +17,7 @@ target_link_libraries(ppddl_curves PRIVATE rulelab_engine)
 target_compile_definitions(ppddl_curves PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Benchmarks of the desk world and the renderer, when they exist.
-foreach(dir desk render server)
+foreach(dir desk render server plan)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -15,5 +15,7 @@ void AddWorldCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
+void AddPlanCommand(CLI::App& app);
+void AddSolveCommand(CLI::App& app);
 
 }  // namespace rulelab::cli

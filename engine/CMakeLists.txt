@@ -14,3 +14,6 @@ add_subdirectory(experiment)
 add_library(rulelab_engine INTERFACE)
 target_link_libraries(rulelab_engine INTERFACE
   rulelab_core rulelab_logic rulelab_formats rulelab_learn rulelab_world rulelab_experiment)
+
+# Planning with rules (engine/plan): above the learner and the worlds; not part of rulelab_engine.
+add_subdirectory(plan)

@@ -29,13 +29,14 @@ ALLOWED = {
     "engine/world/desk": ["engine/core", "engine/logic", "engine/formats", "engine/world"],
     "engine/worlds": ["engine/core", "engine/logic", "engine/formats", "engine/world", "engine/world/desk"],
     "engine/experiment": ["engine/core", "engine/logic", "engine/learn", "engine/world"],
+    "engine/plan": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world"],
     "api": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world", "engine/world/desk",
-            "engine/worlds", "engine/experiment"],
+            "engine/worlds", "engine/experiment", "engine/plan"],
     "render": ["engine/core", "engine/logic", "engine/world"],
     "server": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world", "engine/world/desk",
-               "engine/worlds", "engine/experiment", "api", "render"],
+               "engine/worlds", "engine/experiment", "engine/plan", "api", "render"],
     "cli": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world", "engine/world/desk",
-            "engine/worlds", "engine/experiment", "api", "render", "server"],
+            "engine/worlds", "engine/experiment", "engine/plan", "api", "render", "server"],
 }
 
 # Of some folders, other folders may include only these headers: what the programs that do
