@@ -34,7 +34,7 @@ if(RULELAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${RULELAB_CCACHE})
 endif()
 
-# Dependencies: Debian 12 packages (see ../shared/STACK.md for how each is found).
+# Dependencies: Debian 12 packages (docs/design.md §4.9, §5.4 and §6.10 say how the awkward ones are found).
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)

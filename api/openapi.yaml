@@ -175,10 +175,11 @@ paths:
   /api/v1/sessions/{id}/rules:
     parameters:
       - {$ref: "#/components/parameters/Id"}
-      - {name: format, in: query, schema: {type: string, enum: [json, prada, text], default: json}}
+      - {name: format, in: query, schema: {type: string, enum: [json, prada, text, ppddl], default: json}}
+      - {name: noise, in: query, description: "With `format=ppddl`: the noise outcome as no change or as a dead end (docs/ppddl.md).", schema: {type: string, enum: [nochange, deadend], default: nochange}}
     get:
       summary: The learned rule set.
-      description: JSON; a libPRADA rules file (`format=prada`); or the thesis's notation (`format=text`).
+      description: JSON; a libPRADA rules file (`format=prada`); the thesis's notation (`format=text`); or a PPDDL 1.0 domain with one action schema per rule (`format=ppddl`; 422 naming the symbol and rule when a rule uses what PPDDL 1.0 cannot express).
       responses:
         "200":
           description: The rules.
@@ -205,6 +206,7 @@ paths:
               schema: {type: string}
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
   /api/v1/sessions/{id}/history:
     parameters:
       - {$ref: "#/components/parameters/Id"}

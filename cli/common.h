@@ -33,6 +33,9 @@ inline void OrExit(const Status& s, int code = kExitBadInput) {
 Vocabulary LoadSymbols(const std::string& path);
 prada::ExperienceFile LoadExperiences(const Vocabulary& v, const std::string& path);
 RuleSet LoadRules(const Vocabulary& v, const std::string& path);
+// The first state line of a file (libPRADA's experience format: comments and blank lines
+// skipped); exits naming the file when it has none.
+State LoadState(const Vocabulary& v, const std::string& path);
 void WriteTextFile(const std::string& path, const std::string& text);
 
 }  // namespace rulelab::cli

@@ -14,18 +14,6 @@ namespace rulelab::cli {
 
 namespace {
 
-// The first state line of a file (libPRADA's syntax).
-State LoadState(const Vocabulary& v, const std::string& path) {
-  const std::string text = OrExit(prada::ReadFile(path));
-  const auto lines = prada::SplitLines(text);
-  for (size_t i = 0; i < lines.size(); ++i) {
-    const size_t first = lines[i].find_first_not_of(" \t");
-    if (first == std::string_view::npos || lines[i][first] == '#') continue;
-    return OrExit(prada::ParseStateLine(v, lines[i], prada::Where(path, i))).state;
-  }
-  throw Exit{kExitBadInput, path + ": no state line"};
-}
-
 // "on(11 12) -inhand(13) clear(12)": ground literals over objects.
 std::vector<Literal> ParseGoal(const Vocabulary& v, const std::string& text) {
   const std::string where = "--goal";

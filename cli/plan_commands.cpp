@@ -62,18 +62,6 @@ plan::PlannerParameters Parameters(const PlanOptions& o) {
   return p;
 }
 
-// The first state line of a file (libPRADA's experience format: comments and blank lines skipped).
-State LoadState(const Vocabulary& v, const std::string& path) {
-  const std::string text = OrExit(prada::ReadFile(path));
-  const auto lines = prada::SplitLines(text);
-  for (size_t i = 0; i < lines.size(); ++i) {
-    const size_t first = lines[i].find_first_not_of(" \t");
-    if (first == std::string_view::npos || lines[i][first] == '#') continue;
-    return OrExit(prada::ParseStateLine(v, lines[i], prada::Where(path, i))).state;
-  }
-  throw Exit{kExitBadInput, path + ": no state line"};
-}
-
 api::Json Atoms(const Vocabulary& v, const std::vector<GroundAtom>& atoms) {
   api::Json a = api::Json::array();
   for (const GroundAtom& g : atoms) a.push_back(ToString(v, g));

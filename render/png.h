@@ -19,7 +19,7 @@ struct Image {
 };
 
 // The image as a PNG file's bytes, with settings chosen for speed over size: zlib level 1 and
-// the SUB filter on every row (about 2 ms at 640x480; ../shared/STACK.md). The output depends
+// the SUB filter on every row (about 2 ms at 640x480; docs/design.md §5.4). The output depends
 // only on the pixels (no time stamp), so equal images give equal bytes.
 // Fails with InvalidArgument when the dimensions are not positive or rgb.size() does not match.
 // Thread-safe: shares no state between calls.

@@ -534,7 +534,7 @@ Result<Frame> Renderer::Impl::DrawFrame(const Scene& scene, const RenderOptions&
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
   glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
-  glFinish();  // llvmpipe renders asynchronously; STACK.md: finish before reading
+  glFinish();  // llvmpipe renders asynchronously; finish before reading (docs/design.md §5.2)
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   rgba.resize(size_t(width) * height * 4);
   // RGBA is Mesa's fast path (a copy); dropping alpha and flipping rows here costs less than

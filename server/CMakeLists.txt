@@ -22,7 +22,7 @@ add_library(rulelab_server
 )
 target_include_directories(rulelab_server PUBLIC ${PROJECT_SOURCE_DIR})
 # cpp-httplib is not header-only in Debian: compile with its flags and link the library, or
-# the Request/Client layouts differ from the library's (../shared/STACK.md).
+# the Request/Client layouts differ from the library's (docs/design.md §6.10).
 rulelab_layer(rulelab_server USES rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render_api PkgConfig::SQLITE)
 
 # The module `rulelab serve` opens (server/module.h): nothing else loads httplib or SQLite.

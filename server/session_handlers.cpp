@@ -3,6 +3,8 @@
 
 #include "api/server_json.h"
 #include "engine/formats/prada_experiences.h"
+#include "engine/formats/ppddl_export.h"
+#include "engine/formats/ppddl_writer.h"
 #include "engine/formats/prada_rules.h"
 #include "engine/logic/facts.h"
 #include "server/handlers.h"
@@ -108,11 +110,24 @@ void GetState(Services& s, const httplib::Request& req, httplib::Response& res) 
 void GetRules(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto session = SessionOr404(s, req, res);
   if (!session) return;
-  auto format = FormatParam(req, {"json", "prada", "text"});
+  auto format = FormatParam(req, {"json", "prada", "text", "ppddl"});
   if (!format.ok()) return SendError(res, format.error());
   const Vocabulary& v = session->vocabulary();
   const Session::PublishedRules published = session->RulesWithStep();
   if (format.value() == "prada") return res.set_content(prada::WriteRules(v, published.rules), "text/plain");
+  if (format.value() == "ppddl") {
+    // The rules as a PPDDL domain (docs/ppddl.md, "Export"); `noise` maps the noise outcome.
+    const std::string noise = Param(req, "noise", "nochange");
+    const auto mapping = ppddl::ParseNoiseMapping(noise);
+    if (!mapping) return SendError(res, Error::InvalidArgument("noise: must be one of nochange, deadend", "noise"));
+    ppddl::ExportOptions options;
+    options.noise = *mapping;
+    options.domain_name = "rulelab-" + session->id();
+    auto exported = ppddl::ExportPpddl(v, published.rules, options);
+    // What PPDDL 1.0 cannot say (a transitive closure, a count, a sum in a rule) is 422.
+    if (!exported.ok()) return SendError(res, Error::Semantic(exported.error().message(), "format"));
+    return res.set_content(ppddl::WriteDomain(exported.value().domain), "text/plain");
+  }
   if (format.value() == "text") return res.set_content(FormatRuleSet(v, published.rules), "text/plain");
   SendJson(res, 200, api::RulesBody(published.step, v, published.rules, published.changed));
 }

@@ -46,7 +46,7 @@ inline std::string DataPath(const std::string& relative) {
 
 namespace rulelab::testing {
 
-// The 20 state symbols of the thesis's desk world (DESIGN.md §1) and its four actions, plus
+// The 20 state symbols of the thesis's desk world (docs/design.md §1.5) and its four actions, plus
 // `move`, a two-argument action for the unification tests, and `level`, an integer_set
 // function for the clamping tests.
 inline constexpr const char* kDeskSymbols = R"(grab 1 action binary

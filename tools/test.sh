@@ -18,6 +18,9 @@ case "$mode" in
     (cd "$root/build" && ctest --output-on-failure -j "$jobs")
     ;;
   --sanitize)
+    # The benchmarks and the layers' link checks prove nothing more under the sanitizers: not built.
+    cmake -S "$root" -B "$root/build-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
+      -DRULELAB_BUILD_BENCHMARKS=OFF -DRULELAB_CHECK_LAYERS=OFF >/dev/null
     "$root/tools/build.sh" Sanitize "$root/build-sanitize"
     (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --output-on-failure -j "$jobs" -LE no-sanitize)

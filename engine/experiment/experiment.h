@@ -1,4 +1,4 @@
-// The thesis's evaluation protocol (§5; DESIGN.md §7): random actions, N runs of T steps,
+// The thesis's evaluation protocol (§5; docs/design.md §7.1): random actions, N runs of T steps,
 // every setting learning after every step; learning time and score per step, mean and
 // standard deviation over runs. The runs' trajectories are generated once and fed to every
 // setting, so the comparison is paired.

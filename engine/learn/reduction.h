@@ -1,4 +1,4 @@
-// Experience reduction (the thesis, §4.2; DESIGN.md §3): storing equal experiences once,
+// Experience reduction (the thesis, §4.2; docs/design.md §3.5–3.6): storing equal experiences once,
 // with a count.
 //
 //  - exact: (pre, action, post) identical;

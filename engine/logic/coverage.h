@@ -1,5 +1,5 @@
 // When a rule covers a state-action pair, and when an outcome explains an experience
-// (DESIGN.md §2; the semantics that reproduce libPRADA's scores, data/libprada/README.md).
+// (docs/design.md §2.2 and §2.4; the semantics that reproduce libPRADA's scores, data/libprada/README.md).
 //
 // Coverage: the action unifies with the rule's action; the deictic references then have
 // exactly one joint binding under the context's predicate literals (positive and negated);

@@ -3,7 +3,7 @@
 // A State stores primitives only; Facts is the indexed form that coverage, scoring and
 // checking query. Objects get dense local indices 0..n-1 (in increasing id order) and every
 // symbol of arity k gets a dense table of n^k entries, so a query is one multiply-add and a
-// bit test. Derived symbols are computed in the vocabulary's derivation order (DESIGN.md §1).
+// bit test. Derived symbols are computed in the vocabulary's derivation order (docs/design.md §1.2, §1.4).
 // Facts keeps a pointer to the Vocabulary: REQUIRES the vocabulary to outlive it.
 #pragma once
 

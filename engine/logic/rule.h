@@ -1,5 +1,5 @@
 // Noisy indeterministic deictic (NID) rules and rule sets (Pasula et al. 2007, §4.1;
-// DESIGN.md §2).
+// docs/design.md §2.1).
 //
 // A Rule is a value type: an action with variables, a context of literals and function
 // comparisons over the action's variables and deictic references, outcomes with
@@ -115,7 +115,8 @@ std::string FormatRule(const Vocabulary& v, const Rule& rule);
 // The rule set, rules separated by blank lines, the default rule last.
 std::string FormatRuleSet(const Vocabulary& v, const RuleSet& rules);
 
-// The thesis's notation, e.g. "grab(X)  on(X Y) clear(X)\n  0.79 inhand(X) -on(X Y)\n ...".
+// The thesis's notation of a term ("X", "61"), a literal ("-on(X Y)") and a conjunction
+// ("on(X Y) clear(X)"); whole rules are FormatRule's.
 std::string ToString(const Vocabulary& v, const Term& t);
 std::string ToString(const Vocabulary& v, const Literal& l);
 std::string ToString(const Vocabulary& v, const std::vector<Literal>& ls);  // space-separated

@@ -1,5 +1,5 @@
 // The score of a rule set on a weighted experience set (Pasula et al. 2007, §5.1;
-// DESIGN.md §2):
+// docs/design.md §2.3 and §2.5):
 //
 //   S(R) = Σ_e w_e · log P(s'_e | s_e, a_e, R)  −  α · Σ_r PEN(r)
 //
@@ -8,7 +8,7 @@
 // probability is the weighted fraction of them that changed, clamped to [0.05, 0.95]
 // (0.5 when it has none); it gives P = p_nochange · 100 · p_min_default for an unchanged
 // state and p_noise · p_min_default otherwise. These are libPRADA's semantics; the
-// reference data's scores reproduce to 1e-6 (tests/engine/score_test.cpp).
+// reference data's scores reproduce to 1e-6 (tests/engine/logic/score_test.cpp).
 //
 // ScoreRuleSet is the slow, obviously correct reference: the learner's incremental scorer
 // is tested against it.

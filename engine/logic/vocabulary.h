@@ -1,4 +1,4 @@
-// The vocabulary of a domain: its action, primitive and derived symbols (DESIGN.md §1).
+// The vocabulary of a domain: its action, primitive and derived symbols (docs/design.md §1.1–1.2).
 //
 // A Vocabulary is a constant description, built once (from a libPRADA symbols file, from
 // JSON, or by a world) and shared read-only by everything that reasons about that domain.

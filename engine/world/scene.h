@@ -18,7 +18,7 @@ namespace rulelab {
 
 using Vec3 = std::array<float, 3>;
 using Quat = std::array<float, 4>;  // (w, x, y, z), unit length
-using Rgb = std::array<float, 3>;   // linear, each in [0, 1]
+using Rgb = std::array<float, 3>;   // display (sRGB) values, each in [0, 1] (render/renderer.h)
 
 enum class PartShape : uint8_t { kCuboid, kSphere };
 

@@ -159,6 +159,19 @@ class SessionTest(ServerTest):
         self.assertTrue(prada.decode().startswith("#rules = "))
         status, _, thesis = self.server.request("GET", f"/api/v1/sessions/{sid}/rules?format=text")
         self.assertIn("<noise>", thesis.decode())
+        # The rules as a PPDDL domain: one action schema per rule, the noise mass as chosen.
+        for noise, marker in (("nochange", None), ("deadend", "(dead)")):
+            status, _, domain = self.server.request("GET", f"/api/v1/sessions/{sid}/rules?format=ppddl&noise={noise}")
+            self.assertEqual(status, 200, domain)
+            text = domain.decode()
+            self.assertTrue(text.startswith(f"(define (domain rulelab-{sid})"), text[:80])
+            self.assertGreaterEqual(text.count("(:action "), len(rules["rules"]))
+            self.assertIn(":probabilistic-effects", text)
+            if marker:
+                self.assertIn(marker, text)
+        status, _, body = self.server.request("GET", f"/api/v1/sessions/{sid}/rules?format=ppddl&noise=sometimes")
+        self.assertEqual(status, 400)
+        self.assertIn("noise", json.loads(body)["error"]["message"])
         status, _, csv = self.server.request("GET", f"/api/v1/sessions/{sid}/history?format=csv")
         lines = csv.decode().strip().splitlines()
         self.assertEqual(lines[0], "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules")

@@ -2,7 +2,7 @@
 // every object, the angle of every lid, what the gripper holds and where it is. A DeskWorld
 // keeps this plain data and builds a fresh Bullet world from it for each action, so that the
 // simulation is a pure function of it (rebuilding is bit-identical; resetting a Bullet world in
-// place is not; see STACK.md). Velocities are not kept: between actions everything is at rest.
+// place is not; see docs/design.md §4.7). Velocities are not kept: between actions everything is at rest.
 #pragma once
 
 #include <array>

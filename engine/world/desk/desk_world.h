@@ -1,4 +1,4 @@
-// The desk world (DESIGN.md §4; the thesis's section 5, after Lang's Armani simulator): Bullet
+// The desk world (docs/design.md §4.3–4.7; the thesis's section 5, after Lang's Armani simulator): Bullet
 // rigid bodies on a table — cubes, balls, boxes with a hinged lid — and a gripper that the
 // learner does not see. Each action is carried out physically and the relational state is read
 // off the result (perception.h).

@@ -1,4 +1,4 @@
-// Reading the relational state off the physics (DESIGN.md §1 and §4): a pure function of the
+// Reading the relational state off the physics (docs/design.md §1.5 and §4.6): a pure function of the
 // description and the configuration. It builds a Bullet world from the configuration, runs
 // collision detection, and reads contacts and poses. The definitions:
 //

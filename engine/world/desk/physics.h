@@ -1,7 +1,7 @@
 // The Bullet side of the desk world (internal to engine/world/desk/): one Bullet world built
 // from a DeskConfiguration, stepped, read back and destroyed within one action.
 //
-// Settings after STACK.md's measurements: the world is scaled x10 internally (decimetres), so
+// Settings after measurements on this machine (docs/design.md §4.9): the world is scaled x10 internally (decimetres), so
 // centimetre cubes do not jitter; cuboids are convex hulls with a 1 mm margin; convex pairs get
 // several contact points per step (Bullet's polyhedral clipping misreads hull margins: it finds
 // no contact for a 4 cm cube resting on the table); 50 solver iterations; a fixed 240 Hz step;

@@ -75,7 +75,7 @@ struct DeskTable {
 // The noise of the robot's motions; the rest of the noise comes from the physics.
 struct DeskNoise {
   // Standard deviations, per horizontal axis (m), of where the gripper releases what it holds
-  // (STACK.md: at 1.5 cm about one placement on a tower in eight fails) and of where it closes.
+  // (docs/design.md §4.5: at 1.5 cm about one placement on a tower in eight fails) and of where it closes.
   double release_sd = 0.015;
   double grasp_sd = 0.01;
   bool operator==(const DeskNoise&) const = default;

@@ -1,5 +1,5 @@
 // Tests for engine/logic/facts.h: the indexed interpretation of a state and the derivation of
-// every derived kind (DESIGN.md §1; /tmp/libprada_notes.md §1.4 for libPRADA's meaning).
+// every derived kind (docs/design.md §1.2; libPRADA's meaning of each kind: data/libprada/README.md).
 #include "engine/logic/facts.h"
 
 #include <gtest/gtest.h>

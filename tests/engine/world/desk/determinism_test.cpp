@@ -1,4 +1,4 @@
-// Determinism (DESIGN.md §4): the same scenario, seed and actions give identical poses, bit for
+// Determinism (docs/design.md §4.7): the same scenario, seed and actions give identical poses, bit for
 // bit: two worlds side by side, a world against itself after Reset, and across processes (the
 // built `rulelab world` run twice against this process).
 #include <gtest/gtest.h>
