@@ -601,9 +601,11 @@ components:
       type: object
       required: [kind]
       properties:
-        kind: {type: string, enum: [desk, rules, data], default: desk}
+        kind: {type: string, enum: [desk, rules, ppddl, data], default: desk}
         scenario: {type: string, description: "desk: thesis, tower or balls", default: thesis}
-        name: {type: string, description: "rules: a built-in world, e.g. slippery"}
+        name: {type: string, description: "rules: a built-in world, e.g. slippery; ppddl: a built-in PPDDL world, e.g. triangle-tireworld"}
+        domain: {type: string, description: "ppddl (without a name): the domain's text (PPDDL 1.0, docs/ppddl.md)"}
+        problem: {type: string, description: "ppddl: with a name, the problem's name (default p01); without, the problem's text (may be left out when the domain's text holds it)"}
         symbols: {type: string, description: "rules, data: a libPRADA symbols file"}
         rules: {type: string, description: "rules: the true rules (a libPRADA rules file)"}
         state: {type: string, description: "rules: the initial state (one state line)"}

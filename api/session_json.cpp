@@ -27,6 +27,7 @@ const char* WorldKindName(WorldKind kind) {
   switch (kind) {
     case WorldKind::kDesk: return "desk";
     case WorldKind::kRules: return "rules";
+    case WorldKind::kPpddl: return "ppddl";
     case WorldKind::kData: return "data";
   }
   return "desk";
@@ -77,6 +78,28 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
       if (!model) return Bad("world.noise", "must be \"flip\" or \"none\"");
       w.noise = *model;
     }
+  } else if (kind == "ppddl") {
+    // A built-in PPDDL world by name (data/worlds/<name>/domain.pddl and <problem>.pddl), or a
+    // domain and a problem given as texts.
+    RULELAB_RETURN_IF_ERROR(allow({"name", "domain", "problem"}));
+    w.kind = WorldKind::kPpddl;
+    w.scenario.clear();
+    if (j.contains("name")) {
+      RULELAB_ASSIGN_OR_RETURN(w.name, GetString(j["name"], "world.name"));
+      if (!SafeName(w.name)) return Bad("world.name", "not a world name");
+      if (j.contains("domain")) return Bad("world.domain", "give either a name or the domain's text");
+      w.problem = "p01";
+      if (j.contains("problem")) {
+        RULELAB_ASSIGN_OR_RETURN(w.problem, GetString(j["problem"], "world.problem"));
+        if (!SafeName(w.problem)) return Bad("world.problem", "not a problem name (e.g. \"p01\")");
+      }
+    } else {
+      if (!j.contains("domain")) return Bad("world.domain", "missing (or give a built-in world's name)");
+      RULELAB_ASSIGN_OR_RETURN(w.domain, GetString(j["domain"], "world.domain"));
+      if (j.contains("problem")) {
+        RULELAB_ASSIGN_OR_RETURN(w.problem, GetString(j["problem"], "world.problem"));
+      }
+    }
   } else if (kind == "data") {
     RULELAB_RETURN_IF_ERROR(allow({"symbols", "experiences"}));
     w.kind = WorldKind::kData;
@@ -93,7 +116,7 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
       return Bad("world.experiences", "expected SASAS text or an array of experiences");
     }
   } else {
-    return Bad("world.kind", "unknown world kind '" + kind + "' (desk, rules or data)");
+    return Bad("world.kind", "unknown world kind '" + kind + "' (desk, rules, ppddl or data)");
   }
   return w;
 }
@@ -163,6 +186,13 @@ Json ToJson(const WorldRequest& w) {
       world["state"] = w.state;
     }
     world["noise"] = NoiseModelName(w.noise);
+  } else if (w.kind == WorldKind::kPpddl) {
+    if (!w.name.empty()) {
+      world["name"] = w.name;
+    } else {
+      world["domain"] = w.domain;
+    }
+    if (!w.problem.empty()) world["problem"] = w.problem;
   } else {
     world["symbols"] = w.symbols;
     world["experiences"] = w.experiences_json.is_array() ? w.experiences_json : Json(w.experiences_text);

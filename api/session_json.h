@@ -32,14 +32,16 @@
 
 namespace rulelab::api {
 
-enum class WorldKind { kDesk, kRules, kData };
-const char* WorldKindName(WorldKind kind);  // "desk", "rules", "data"
+enum class WorldKind { kDesk, kRules, kPpddl, kData };
+const char* WorldKindName(WorldKind kind);  // "desk", "rules", "ppddl", "data"
 
 struct WorldRequest {
   WorldKind kind = WorldKind::kDesk;
   std::string scenario = "thesis";  // desk
-  std::string name;                 // rules: a built-in world
+  std::string name;                 // rules, ppddl: a built-in world (data/worlds/<name>)
   std::string symbols, rules, state;  // rules: inline files; data: symbols
+  std::string domain;               // ppddl: the domain's text (when no name)
+  std::string problem;              // ppddl: with a name, the problem's name ("p01"); else its text
   NoiseModel noise = NoiseModel::kFlipLiteral;  // rules
   std::string experiences_text;     // data, libPRADA format
   Json experiences_json;            // data, JSON format (an array), or null

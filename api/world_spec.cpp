@@ -52,6 +52,28 @@ Result<WorldSpec> BuiltinRulesWorld(const std::string& name, const std::string& 
   return WorldSpec(std::move(r));
 }
 
+// A PPDDL world: a built-in one's files read into texts (as for rules worlds, its directory's
+// path must not show in errors), or the uploaded texts.
+Result<WorldSpec> PpddlFromRequest(const WorldRequest& w, const std::string& data_dir) {
+  PpddlWorldSpec p;
+  p.source = PpddlWorldSpec::Source::kTexts;
+  if (w.name.empty()) {
+    p.domain = w.domain;
+    p.problem = w.problem;
+    return WorldSpec(std::move(p));
+  }
+  const std::string dir = data_dir + "/worlds/" + w.name + "/";
+  auto domain = prada::ReadFile(dir + "domain.pddl");
+  if (!domain.ok()) return Error::Semantic("unknown PPDDL world '" + w.name + "'", "world.name");
+  auto problem = prada::ReadFile(dir + w.problem + ".pddl");
+  if (!problem.ok()) {
+    return Error::Semantic("PPDDL world '" + w.name + "' has no problem '" + w.problem + "'", "world.problem");
+  }
+  p.domain = std::move(domain).value();
+  p.problem = std::move(problem).value();
+  return WorldSpec(std::move(p));
+}
+
 }  // namespace
 
 Result<WorldSpec> ParseWorldSpec(const std::string& spec) {
@@ -84,7 +106,10 @@ Result<WorldSpec> ParseWorldSpec(const std::string& spec) {
     if (files.empty() || files.size() > 2 || files[0].empty()) {
       return Error::InvalidArgument("world 'ppddl:' takes <domain.pddl>,<problem.pddl> or one file with both", "world");
     }
-    return WorldSpec(PpddlWorldSpec{files[0], files.size() == 2 ? files[1] : ""});
+    PpddlWorldSpec p;
+    p.domain = files[0];
+    p.problem = files.size() == 2 ? files[1] : "";
+    return WorldSpec(std::move(p));
   }
   return Error::InvalidArgument("unknown world kind '" + kind + "' (rules:..., desk:..., ppddl:...)", "world");
 }
@@ -101,6 +126,7 @@ Result<WorldSpec> WorldSpecFromRequest(const WorldRequest& w, const std::string&
     // needs a new version of the stored request.
     return BuiltinRulesWorld(w.name, data_dir);
   }
+  if (w.kind == WorldKind::kPpddl) return PpddlFromRequest(w, data_dir);
   if (w.kind == WorldKind::kRules) {
     RulesWorldSpec r;
     r.source = RulesWorldSpec::Source::kTexts;

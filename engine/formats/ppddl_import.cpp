@@ -192,29 +192,45 @@ Result<Model> Import(const Domain& domain, const Problem& problem, const ImportL
   return m;
 }
 
-Result<Model> LoadModel(const std::string& domain_path, const std::string& problem_path) {
-  RULELAB_ASSIGN_OR_RETURN(Document d, ReadDocument(domain_path));
-  Document p;
-  const bool same = problem_path.empty() || problem_path == domain_path;
-  if (!same) {
-    RULELAB_ASSIGN_OR_RETURN(p, ReadDocument(problem_path));
-  }
-  const Document& pd = same ? d : p;
-  const std::string& pfile = same ? domain_path : problem_path;
+namespace {
+
+// The problem of `problem_doc` (exactly one) in the domain it names, found in either document.
+Result<Model> ImportDocuments(const Document& domain_doc, const Document* problem_doc, const std::string& domain_source,
+                              const std::string& problem_source) {
+  const Document& pd = problem_doc ? *problem_doc : domain_doc;
+  const std::string& pfile = problem_doc ? problem_source : domain_source;
   if (pd.problems.size() != 1) {
     return Error::InvalidArgument(pfile + ": holds " + std::to_string(pd.problems.size()) +
                                   " problems; give a file with exactly one");
   }
   const Problem& problem = pd.problems.front();
   const Domain* domain = nullptr;
-  for (const Document* doc : {&d, &p}) {
+  for (const Document* doc : {&domain_doc, problem_doc}) {
+    if (!doc) continue;
     for (const Domain& dom : doc->domains) {
       if (!domain && Lower(dom.name) == Lower(problem.domain)) domain = &dom;
     }
   }
-  if (!domain && d.domains.size() == 1) domain = &d.domains.front();  // the check names the mismatch
-  if (!domain) return Error::InvalidArgument(domain_path + ": defines no domain '" + problem.domain + "'");
+  if (!domain && domain_doc.domains.size() == 1) domain = &domain_doc.domains.front();  // the check names the mismatch
+  if (!domain) return Error::InvalidArgument(domain_source + ": defines no domain '" + problem.domain + "'");
   return Import(*domain, problem);
+}
+
+}  // namespace
+
+Result<Model> LoadModel(const std::string& domain_path, const std::string& problem_path) {
+  RULELAB_ASSIGN_OR_RETURN(Document d, ReadDocument(domain_path));
+  if (problem_path.empty() || problem_path == domain_path) return ImportDocuments(d, nullptr, domain_path, domain_path);
+  RULELAB_ASSIGN_OR_RETURN(Document p, ReadDocument(problem_path));
+  return ImportDocuments(d, &p, domain_path, problem_path);
+}
+
+Result<Model> ParseModel(std::string_view domain_text, std::string_view problem_text, const std::string& domain_source,
+                         const std::string& problem_source) {
+  RULELAB_ASSIGN_OR_RETURN(Document d, ParseDocument(domain_text, domain_source));
+  if (problem_text.empty()) return ImportDocuments(d, nullptr, domain_source, domain_source);
+  RULELAB_ASSIGN_OR_RETURN(Document p, ParseDocument(problem_text, problem_source));
+  return ImportDocuments(d, &p, domain_source, problem_source);
 }
 
 }  // namespace rulelab::ppddl

@@ -31,6 +31,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/result.h"
@@ -70,5 +71,9 @@ Result<Model> Import(const Domain& domain, const Problem& problem, const ImportL
 // same file, or empty to take the problem from the domain's file; IPPC files hold both). The
 // problem's file must hold one problem; the domain is the one it names.
 Result<Model> LoadModel(const std::string& domain_path, const std::string& problem_path);
+// The same from texts: `problem_text` may be empty when `domain_text` holds the problem too.
+// Errors name `domain_source` or `problem_source` (e.g. "world.domain") with line and column.
+Result<Model> ParseModel(std::string_view domain_text, std::string_view problem_text, const std::string& domain_source,
+                         const std::string& problem_source);
 
 }  // namespace rulelab::ppddl

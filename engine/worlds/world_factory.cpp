@@ -35,8 +35,15 @@ Result<WorldFactory> RulesFactory(const RulesWorldSpec& spec) {
   });
 }
 
+Result<PpddlWorld> LoadPpddl(const PpddlWorldSpec& spec) {
+  if (spec.source == PpddlWorldSpec::Source::kFiles) return LoadPpddlWorld(spec.domain, spec.problem);
+  auto model = ppddl::ParseModel(spec.domain, spec.problem, spec.label + ".domain", spec.label + ".problem");
+  if (!model.ok()) return Error::InvalidArgument(model.error().message(), spec.label);
+  return MakePpddlWorld(std::move(model).value());
+}
+
 Result<WorldFactory> PpddlFactory(const PpddlWorldSpec& spec) {
-  RULELAB_ASSIGN_OR_RETURN(PpddlWorld w, LoadPpddlWorld(spec.domain, spec.problem));
+  RULELAB_ASSIGN_OR_RETURN(PpddlWorld w, LoadPpddl(spec));
   auto description = std::make_shared<const RulesWorldDescription>(std::move(w.description));
   return WorldFactory([description]() -> Result<std::unique_ptr<World>> {
     return std::unique_ptr<World>(std::make_unique<RulesWorld>(*description));

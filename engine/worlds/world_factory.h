@@ -16,6 +16,8 @@ namespace rulelab {
 //  - desk: as desk::DeskWorld::Create fails for the scenario (one is built to check);
 //  - rules: as LoadRulesWorld fails for kFiles; for kTexts as ParseRulesWorld fails, as
 //    kInvalidArgument with field() `label`;
+//  - ppddl: as LoadPpddlWorld fails for kFiles; for kTexts as ppddl::ParseModel fails, as
+//    kInvalidArgument with field() `label`;
 //  - data: kInvalidArgument, field "kind": uploaded experiences are no world to act in.
 Result<WorldFactory> MakeWorldFactory(const WorldSpec& spec);
 

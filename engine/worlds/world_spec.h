@@ -37,10 +37,17 @@ struct RulesWorldSpec {
   NoiseModel noise = NoiseModel::kFlipLiteral;
 };
 
-// The rules world of a PPDDL problem's imported true model (ppddl_world.h). `problem` may be
-// empty when `domain`'s file holds the problem too. Errors name the file, line and column.
+// The rules world of a PPDDL problem's imported true model (engine/world/ppddl_world.h).
+// `problem` may be empty when `domain` holds the problem too.
 struct PpddlWorldSpec {
+  enum class Source {
+    kFiles,  // `domain`, `problem` are paths; errors name the files, lines and columns
+    kTexts,  // they are the files' texts; errors are kInvalidArgument whose field() is `label`
+             // and whose locations read "<label>.domain:3:5"
+  };
+  Source source = Source::kFiles;
   std::string domain, problem;
+  std::string label = "world";
 };
 
 // Uploaded experiences: not a world to act in; a session feeds them to its learner in order.

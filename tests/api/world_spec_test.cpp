@@ -105,12 +105,57 @@ TEST(WorldSpecTest, RequestErrorsNameTheMember) {
   EXPECT_EQ(e.code(), ErrorCode::kSemantic);
   EXPECT_EQ(e.field(), "world.name");
   EXPECT_EQ(e.message().find(kData), std::string::npos) << "the data directory shows: " << e.message();
+  e = error(R"({"kind":"ppddl","name":"mars"})");
+  EXPECT_EQ(e.code(), ErrorCode::kSemantic);
+  EXPECT_EQ(e.field(), "world.name");
+  EXPECT_EQ(e.message().find(kData), std::string::npos) << "the data directory shows: " << e.message();
+  e = error(R"({"kind":"ppddl","name":"triangle-tireworld","problem":"p99"})");
+  EXPECT_EQ(e.field(), "world.problem");
+  EXPECT_EQ(e.message().find(kData), std::string::npos) << "the data directory shows: " << e.message();
+  EXPECT_EQ(WorldRequestFromJson(Json::parse(R"({"kind":"ppddl","name":"../etc"})")).error().field(), "world.name");
+  EXPECT_EQ(WorldRequestFromJson(Json::parse(R"({"kind":"ppddl","name":"x","problem":"../p"})")).error().field(),
+            "world.problem");
+  EXPECT_EQ(WorldRequestFromJson(Json::parse(R"({"kind":"ppddl","problem":"(define"})")).error().field(), "world.domain");
   e = error(R"({"kind":"data","symbols":"bad(","experiences":""})");
   EXPECT_EQ(e.field(), "world.symbols");
   e = error(R"({"kind":"data","symbols":"","experiences":""})");
   EXPECT_EQ(e.field(), "world.experiences");
   e = error(R"({"kind":"data","symbols":"","experiences":[{"pre":1,"action":1,"post":1}]})");
   EXPECT_EQ(e.field(), "world.experiences[0].pre");
+}
+
+// A PPDDL world by name or from texts is the world the command line's ppddl: string makes; a
+// broken text is an error naming the request's member, line and column.
+TEST(WorldSpecTest, PpddlWorldsFromRequests) {
+  const std::string dir = kData + "/worlds/triangle-tireworld/";
+  ASSERT_OK_AND_ASSIGN(WorldSpec named, WorldSpecFromRequest(Request(R"({"kind":"ppddl","name":"triangle-tireworld"})"), kData));
+  ASSERT_OK_AND_ASSIGN(std::string domain, prada::ReadFile(dir + "domain.pddl"));
+  ASSERT_OK_AND_ASSIGN(std::string problem, prada::ReadFile(dir + "p01.pddl"));
+  EXPECT_EQ(std::get<PpddlWorldSpec>(named).domain, domain);
+  EXPECT_EQ(std::get<PpddlWorldSpec>(named).problem, problem);
+  WorldRequest uploaded;
+  uploaded.kind = WorldKind::kPpddl;
+  uploaded.domain = domain;
+  uploaded.problem = problem;
+  ASSERT_OK_AND_ASSIGN(WorldSpec texts, WorldSpecFromRequest(uploaded, kData));
+  ASSERT_OK_AND_ASSIGN(WorldSpec files, ParseWorldSpec("ppddl:" + dir + "domain.pddl," + dir + "p01.pddl"));
+  ASSERT_OK_AND_ASSIGN(WorldFactory a, MakeWorldFactory(named));
+  ASSERT_OK_AND_ASSIGN(WorldFactory b, MakeWorldFactory(texts));
+  ASSERT_OK_AND_ASSIGN(WorldFactory c, MakeWorldFactory(files));
+  EXPECT_EQ(Trajectory(a), Trajectory(c));
+  EXPECT_EQ(Trajectory(b), Trajectory(c));
+  // The stored form reads back as the same request.
+  ASSERT_OK_AND_ASSIGN(WorldRequest again, WorldRequestFromJson(ToJson(uploaded)));
+  EXPECT_EQ(again.domain, domain);
+  EXPECT_EQ(again.problem, problem);
+
+  uploaded.domain = domain.substr(0, domain.size() / 2);
+  ASSERT_OK_AND_ASSIGN(WorldSpec broken, WorldSpecFromRequest(uploaded, kData));
+  auto made = MakeWorldFactory(broken);
+  ASSERT_FALSE(made.ok());
+  EXPECT_EQ(made.error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(made.error().field(), "world");
+  EXPECT_NE(made.error().message().find("world.domain:"), std::string::npos) << made.error().message();
 }
 
 // One typed path: a session's request and the command line name the same world.

@@ -224,6 +224,28 @@ class SessionTest(ServerTest):
         self.assertIn("wobbly", err["error"]["message"])
 
 
+class PpddlWorldTest(ServerTest):
+    def test_a_ppddl_world_by_name_and_from_texts(self):
+        # A built-in PPDDL world (data/worlds/<name>) and the same files uploaded step alike.
+        named = self.create({"world": {"kind": "ppddl", "name": "triangle-tireworld", "problem": "p01"}, "seed": 4})
+        domain = read_file("data", "worlds", "triangle-tireworld", "domain.pddl")
+        problem = read_file("data", "worlds", "triangle-tireworld", "p01.pddl")
+        uploaded = self.create({"world": {"kind": "ppddl", "domain": domain, "problem": problem}, "seed": 4})
+        for sid in (named, uploaded):
+            self.server.wait_job(self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 15}, expect=202)[1]["job"]["id"])
+        texts = [self.server.request("GET", f"/api/v1/sessions/{sid}/experiences?format=prada")[2] for sid in (named, uploaded)]
+        self.assertEqual(texts[0], texts[1])
+        _, s = self.server.json("GET", f"/api/v1/sessions/{named}", expect=200)
+        self.assertEqual(s["config"]["world"], {"kind": "ppddl", "name": "triangle-tireworld", "problem": "p01"})
+        # Errors name the member; nothing is created.
+        before = len(self.server.json("GET", "/api/v1/sessions")[1]["sessions"])
+        self.expect_error("POST", "/api/v1/sessions", 422, body={"world": {"kind": "ppddl", "name": "mars"}}, field="world.name")
+        self.expect_error("POST", "/api/v1/sessions", 400, body={"world": {"kind": "ppddl", "name": "x", "problem": "../p01"}}, field="world.problem")
+        _, _, body = self.server.request("POST", "/api/v1/sessions", body={"world": {"kind": "ppddl", "domain": domain[:200], "problem": problem}})
+        self.assertIn("world.domain:", json.loads(body)["error"]["message"])
+        self.assertEqual(len(self.server.json("GET", "/api/v1/sessions")[1]["sessions"]), before)
+
+
 class DeskTest(ServerTest):
     def test_the_empty_body_gives_the_documented_defaults(self):
         _, s = self.server.json("POST", "/api/v1/sessions", {}, expect=201)
