@@ -108,7 +108,7 @@ Json SummaryJson(const ExperimentResult& r) {
 std::string SummaryText(const ExperimentResult& r) { return SummaryJson(r).dump(); }
 
 std::string ExperimentText(const ExperimentStatus& e, bool with_summary) {
-  Json request = Json::parse(e.request, nullptr, /*allow_exceptions=*/false);
+  Json request = check::ParseStored(e.request);
   if (!request.is_object()) request = Json::object();
   Json j = {{"id", e.id},
             {"created", e.created},
@@ -142,12 +142,12 @@ std::string ExperimentProgressEvent(int runs_done, int runs) {
 }
 
 int StoredRuns(std::string_view request) {
-  const Json j = Json::parse(request, nullptr, /*allow_exceptions=*/false);
+  const Json j = check::ParseStored(request);
   return j.is_object() ? j.value("runs", 0) : 0;
 }
 
 int StoredRunsDone(std::string_view summary) {
-  const Json j = Json::parse(summary, nullptr, /*allow_exceptions=*/false);
+  const Json j = check::ParseStored(summary);
   return j.is_object() ? j.value("runs", 0) : 0;
 }
 

@@ -71,10 +71,44 @@ Result<const Json*> GetArray(const Json& j, const std::string& path) {
   return &j;
 }
 
+std::string LimitViolation(std::string_view text, size_t max_depth, size_t max_bytes) {
+  if (text.size() > max_bytes) return "longer than " + std::to_string(max_bytes) + " bytes";
+  // nlohmann's lexer takes a NUL for the end of the input: "{}\0garbage" would parse as {}.
+  // JSON has no raw NUL anywhere (in strings it must be escaped).
+  if (text.find('\0') != std::string_view::npos) return "contains a NUL byte (not JSON)";
+  size_t depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;  // the escaped character cannot end the string
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) return "nested deeper than " + std::to_string(max_depth) + " levels";
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return "";
+}
+
 Result<Json> ParseText(std::string_view text, const char* whole) {
+  if (std::string violation = LimitViolation(text); !violation.empty()) {
+    return Error::InvalidArgument(std::string(whole) + ": " + violation, "");
+  }
   Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return Error::InvalidArgument(std::string(whole) + ": not valid JSON", "");
   return j;
+}
+
+Json ParseStored(std::string_view text) {
+  if (!LimitViolation(text).empty()) return Json(Json::value_t::discarded);
+  return Json::parse(text, nullptr, /*allow_exceptions=*/false);
 }
 
 }  // namespace rulelab::api::check

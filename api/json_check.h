@@ -41,8 +41,23 @@ Result<long long> GetInteger(const Json& j, const std::string& path, long long l
 Result<uint64_t> GetUnsigned(const Json& j, const std::string& path, uint64_t max = UINT64_MAX);
 Result<const Json*> GetArray(const Json& j, const std::string& path);
 
-// Parses JSON text; kInvalidArgument "<whole>: not valid JSON" when it is not.
+// The limits every JSON text is parsed under (requests and stored records alike). Deeper
+// nesting is refused before nlohmann builds anything: its parser is iterative, but copying or
+// destroying a value recurses once per level, so ~70,000 levels overflowed the stack.
+inline constexpr size_t kMaxJsonDepth = 64;
+inline constexpr size_t kMaxJsonBytes = size_t{64} << 20;  // stored records may exceed a request's 8 MiB
+
+// Where a text breaks the limits ("nested deeper than 64 levels", "longer than ... bytes", a
+// NUL byte, which nlohmann would take for the end of the text), or empty when it keeps them. One pass over the bytes; strings are skipped, escapes included.
+std::string LimitViolation(std::string_view text, size_t max_depth = kMaxJsonDepth, size_t max_bytes = kMaxJsonBytes);
+
+// Parses JSON text under the limits; kInvalidArgument "<whole>: not valid JSON" when it is not
+// JSON (trailing bytes after the value included), "<whole>: nested deeper than ..." when it
+// breaks a limit.
 Result<Json> ParseText(std::string_view text, const char* whole = "body");
+// The same for texts the server stored itself: a discarded value (is_discarded()) on any
+// failure, as Json::parse(text, nullptr, false) gives.
+Json ParseStored(std::string_view text);
 
 }  // namespace check
 }  // namespace rulelab::api

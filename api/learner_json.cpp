@@ -125,7 +125,7 @@ std::string SavedLearnerText(const Vocabulary& v, const learn::LearnerState& sta
 }
 
 Result<SavedLearner> LoadSavedLearnerText(std::string_view text) {
-  return LoadSavedLearner(Json::parse(text, nullptr, /*allow_exceptions=*/false));
+  return LoadSavedLearner(check::ParseStored(text));
 }
 
 }  // namespace rulelab::api

@@ -6,11 +6,20 @@ info:
     Sessions in which an agent acts in a world (the Bullet desk world, a rules world, or
     uploaded data) while a learner after Pasula, Zettlemoyer & Kaelbling (2007) turns each
     experience into noisy deictic rules; and experiments comparing the thesis's six learner
-    settings. Errors are always `{"error":{"code","message","field"}}`: 400 malformed JSON,
-    wrong types or unknown members; 401 missing token; 404 unknown resource; 409 busy or at a
-    limit; 413 body too large; 422 meaningful but impossible (an action on an object that does
-    not exist). A rejected request changes nothing. With `--token`, every POST and DELETE needs
-    `Authorization: Bearer <token>`.
+    settings. Errors are always `{"error":{"code","message","field"}}`: 400 malformed JSON
+    (nested deeper than 64 levels, a NUL byte or bytes after the value included), wrong types
+    or unknown members, or bad framing (a Content-Length given twice, a Transfer-Encoding on a
+    request); 401 missing token (with `WWW-Authenticate: Bearer`); 404 unknown resource; 405
+    a method the resource does not take (with `Allow`); 408 the request's headers or body did
+    not arrive within the server's deadlines; 409 busy or at a limit; 411 a POST without
+    Content-Length; 413 body too large; 422 meaningful but impossible (an action on an object
+    that does not exist); 431 too many header lines or header bytes; 503 the database cannot be
+    written, or the server holds its limit of connections or event streams; 507 the database's
+    disk is full. A rejected request changes nothing, and nothing is answered 201 or 202, or
+    shown `done`, before it is committed to the database. Ranges are not served on API
+    routes. With `--token`, every request but `/api/v1/health` needs `Authorization: Bearer
+    <token>` (the dashboard's static files excepted); with `--token` and `--public-read`, only
+    POST and DELETE do.
 servers:
   - url: /
 paths:
@@ -73,6 +82,9 @@ paths:
           application/json:
             schema: {$ref: "#/components/schemas/SessionRequest"}
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
+        "409": {$ref: "#/components/responses/Conflict"}
         "201":
           description: Created; `Location` names it.
           headers:
@@ -98,6 +110,8 @@ paths:
     delete:
       summary: Delete a session and everything stored for it.
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "204": {description: Deleted.}
         "401": {$ref: "#/components/responses/Unauthorized"}
         "404": {$ref: "#/components/responses/NotFound"}
@@ -122,6 +136,8 @@ paths:
                 action: {type: string, example: "grab(61)"}
                 count: {type: integer, minimum: 1}
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "200":
           description: The step was taken.
           content:
@@ -398,6 +414,8 @@ paths:
           application/json:
             schema: {$ref: "#/components/schemas/ExperimentRequest"}
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "202":
           description: Started; `Location` names it.
           headers:
@@ -438,6 +456,8 @@ paths:
     delete:
       summary: Cancel a running experiment (202), or delete a finished one (204).
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "202":
           description: Cancelling.
           content:
@@ -474,7 +494,7 @@ components:
       description: Malformed JSON, a wrong type, an unknown member or a value out of range.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Unauthorized:
-      description: The server needs a bearer token for changes.
+      description: The server needs a bearer token (for changes; with --token and no --public-read, for reads too).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     NotFound:
       description: No such resource.
@@ -484,6 +504,12 @@ components:
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     TooLarge:
       description: The request body is too large.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Unavailable:
+      description: The database cannot be written (nothing was changed), or a limit of open streams is reached.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    StorageFull:
+      description: The database's disk is full; nothing was changed. The server recovers by itself once there is room.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Unprocessable:
       description: Well-formed, but it cannot be done (an object that does not exist, no experiences left).
@@ -662,7 +688,12 @@ components:
         session: {type: string}
         steps: {type: integer}
         done: {type: integer}
-        state: {type: string, enum: [queued, running, done, cancelled, failed]}
+        state:
+          type: string
+          description: >-
+            interrupted: the server stopped or was killed while the job ran; `done` is the
+            number of its steps the session kept.
+          enum: [queued, running, done, cancelled, failed, interrupted]
         error: {type: string}
     ExperimentRequest:
       type: object

@@ -138,7 +138,7 @@ Result<ScenarioDescription> ScenarioFromJson(const Json& j, const std::string& p
 }
 
 Result<ScenarioDescription> ParseScenario(std::string_view text, const std::string& source) {
-  Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  Json j = check::ParseStored(text);
   if (j.is_discarded()) return Error::Parse(source + ": not valid JSON");
   auto d = ScenarioFromJson(j);
   if (!d.ok()) return d.error().WithContext(source);

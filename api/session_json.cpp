@@ -221,7 +221,7 @@ Json ToJson(const HistoryRecord& r) {
 std::string HistoryRecordText(const HistoryRecord& r) { return ToJson(r).dump(); }
 
 Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
-  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  const Json j = check::ParseStored(text);
   try {
     HistoryRecord r;
     r.step = j.at("step").get<int64_t>();
@@ -265,13 +265,13 @@ std::string SessionRequestText(const SessionRequest& r) { return ToJson(r).dump(
 std::string ExperienceText(const Vocabulary& v, const Experience& e) { return ToJson(v, e).dump(); }
 
 Result<Experience> ExperienceFromText(const Vocabulary& v, std::string_view text, const std::string& path) {
-  return ExperienceFromJson(v, Json::parse(text, nullptr, /*allow_exceptions=*/false), path);
+  return ExperienceFromJson(v, check::ParseStored(text), path);
 }
 
 std::string RngStateText(const Rng::State& s) { return Json{s[0], s[1], s[2], s[3]}.dump(); }
 
 Result<Rng::State> RngStateFromText(std::string_view text) {
-  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  const Json j = check::ParseStored(text);
   Rng::State s{};
   if (!j.is_array() || j.size() != 4) return Error::Internal("stored generator state is malformed");
   for (size_t i = 0; i < 4; ++i) {

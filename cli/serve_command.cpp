@@ -18,13 +18,28 @@ void AddServeCommand(CLI::App& app) {
   cmd->add_option("--web", s.web_dir, "directory of the dashboard's static files")->capture_default_str();
   cmd->add_option("--data", s.data_dir, "directory of built-in worlds and scenarios")->capture_default_str();
   cmd->add_option("--openapi", s.openapi_path, "the API contract to serve")->capture_default_str();
-  cmd->add_option("--token", s.token, "require 'Authorization: Bearer <token>' for changes");
+  cmd->add_option("--token", s.token,
+                  "require 'Authorization: Bearer <token>' for every request but /api/v1/health");
+  cmd->add_flag("--public-read", s.public_read, "with --token: reads stay open, only changes need the token");
   cmd->add_option("--max-sessions", s.limits.max_sessions, "sessions held at most")->capture_default_str();
   cmd->add_option("--max-objects", s.limits.max_objects, "objects per world at most")->capture_default_str();
   cmd->add_option("--max-steps-per-request", s.limits.max_steps_per_request, "steps one request may ask for")
       ->capture_default_str();
   cmd->add_option("--max-body", s.limits.max_body_bytes, "request body size limit in bytes")->capture_default_str();
-  cmd->add_option("--threads", s.http_threads, "HTTP threads (each open event stream holds one)")->capture_default_str();
+  auto& c = s.connections;
+  cmd->add_option("--threads", c.request_workers, "threads answering requests")->capture_default_str();
+  cmd->add_option("--max-streams", c.stream_workers, "open event streams at most (each holds a thread of its own)")
+      ->capture_default_str();
+  cmd->add_option("--max-connections", c.max_connections, "open connections at most")->capture_default_str();
+  cmd->add_option("--max-headers", c.max_header_count, "header lines per request at most")->capture_default_str();
+  cmd->add_option("--max-header-bytes", c.max_header_bytes, "request line and headers, bytes at most")
+      ->capture_default_str();
+  cmd->add_option("--header-timeout-ms", c.header_timeout_ms, "deadline for a request's headers")->capture_default_str();
+  cmd->add_option("--body-timeout-ms", c.body_timeout_ms, "deadline for a request's body")->capture_default_str();
+  cmd->add_option("--idle-timeout-ms", c.idle_timeout_ms, "an idle keep-alive connection closes after this")
+      ->capture_default_str();
+  cmd->add_option("--write-timeout-ms", c.write_timeout_ms, "deadline for each write to a client")
+      ->capture_default_str();
   cmd->add_option("--learn-priority", s.learn_priority,
                   "idle: learning uses only cores requests and other work of this terminal session leave; "
                   "low: nice 19; normal")

@@ -2,6 +2,9 @@
 # SQLite persistence).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)
+# Compression is the server's own (server/compression.h), with the libraries httplib links too.
+pkg_check_modules(ZLIB_PC REQUIRED IMPORTED_TARGET zlib)
+pkg_check_modules(BROTLIENC REQUIRED IMPORTED_TARGET libbrotlienc)
 add_library(rulelab_server
   app.cpp
   routes.cpp
@@ -19,11 +22,13 @@ add_library(rulelab_server
   metrics.cpp
   static_files.cpp
   store.cpp
+  connections.cpp
+  compression.cpp
 )
 target_include_directories(rulelab_server PUBLIC ${PROJECT_SOURCE_DIR})
 # cpp-httplib is not header-only in Debian: compile with its flags and link the library, or
 # the Request/Client layouts differ from the library's (../shared/STACK.md).
-rulelab_layer(rulelab_server USES rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render_api PkgConfig::SQLITE)
+rulelab_layer(rulelab_server USES rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render_api PkgConfig::SQLITE PkgConfig::ZLIB_PC PkgConfig::BROTLIENC)
 
 # The module `rulelab serve` opens (server/module.h): nothing else loads httplib or SQLite.
 rulelab_module(rulelab_server_module FILE rulelab_server SOURCES module_entry.cpp LINKS rulelab_server)

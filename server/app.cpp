@@ -1,11 +1,12 @@
 #include "server/app.h"
 
-#include <sys/socket.h>
-
 #include <chrono>
+#include <regex>
 #include <thread>
 
 #include "engine/formats/prada_text.h"
+#include "server/compression.h"
+#include "server/connections.h"
 #include "server/experiments.h"
 #include "server/handlers.h"
 #include "server/http.h"
@@ -35,63 +36,83 @@ Result<std::unique_ptr<App>> App::Create(const ServerOptions& options) {
   app->steps_pool_ = std::make_unique<WorkerPool>(options.step_threads ? options.step_threads : cores, learn_nice);
   app->experiments_pool_ = std::make_unique<WorkerPool>(1, learn_nice);
   app->sessions_ = std::make_unique<SessionRegistry>(*app->store_, options.limits, options.data_dir);
-  app->jobs_ = std::make_unique<Jobs>(*app->steps_pool_, app->events_, app->metrics_);
+  app->jobs_ = std::make_unique<Jobs>(*app->store_, *app->steps_pool_, app->events_, app->metrics_);
   app->experiments_ = std::make_unique<Experiments>(*app->store_, *app->experiments_pool_, app->events_,
                                                     options.limits, options.data_dir);
   app->pictures_ = std::make_unique<Pictures>();
+  app->events_.set_max_subscribers(options.connections.stream_workers);
   app->services_.reset(new Services{app->options_, *app->sessions_, *app->jobs_, *app->experiments_, *app->pictures_,
                                     app->events_, app->metrics_, app->openapi_, app->stopping_});
   RULELAB_RETURN_IF_ERROR(app->sessions_->RestoreAll(app->restore_problems_));
   RULELAB_RETURN_IF_ERROR(app->experiments_->Restore());
-  app->http_ = std::make_unique<httplib::Server>();
+  RULELAB_RETURN_IF_ERROR(app->jobs_->Restore([&app](const std::string& id) -> int64_t {
+    auto session = app->sessions_->Find(id);
+    return session ? session->steps() : -1;
+  }));
+  ConnectionLimits connections = options.connections;
+  connections.max_body_bytes = options.limits.max_body_bytes;
+  app->http_ = std::make_unique<ConnectionServer>(connections);
   app->ConfigureHttp();
   app->RegisterRoutes();
   return app;
 }
 
 void App::ConfigureHttp() {
-  httplib::Server& s = *http_;
-  s.set_tcp_nodelay(true);  // else every response stalls ~40 ms (Nagle + delayed ACK)
-  const size_t threads = options_.http_threads;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-  s.set_payload_max_length(options_.limits.max_body_bytes);
-  s.set_read_timeout(10, 0);
-  s.set_write_timeout(10, 0);
-  // The default closes a connection after 5 requests: a polling dashboard would reconnect
-  // every half second. Idle connections still close after the keep-alive timeout (5 s).
-  s.set_keep_alive_max_count(1000);
-  // Debian's cpp-httplib is compiled with a listen backlog of 5 and binds with SO_REUSEPORT.
-  // A burst of connections (50 clients, a dashboard opening its streams) overflows such a
-  // backlog; the kernel drops the SYNs and clients retry a whole second later. So keep the
-  // listening socket and widen its backlog after binding (Bind). And no SO_REUSEPORT: a second
-  // server on the same port must fail to start, not silently take half the connections.
-  s.set_socket_options([this](socket_t sock) {
-    int yes = 1;
-    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);  // restart over TIME_WAIT
-    listen_socket_ = sock;
+  ConnectionServer& s = *http_;
+  s.set_refused_handler([this](int status) { metrics_.Request("refused", "-", status, 0); });
+  s.set_request_setup([](httplib::Request& req) {
+    const bool api = req.path.rfind("/api/", 0) == 0 || req.path == "/metrics";
+    if (api) {
+      // API answers are whole documents: a Range would cut a JSON body (and httplib does not
+      // say so in its status for a route's answer).
+      req.ranges.clear();
+      req.headers.erase("Range");
+      // Bodies are JSON whatever the client calls them: `curl -d` says form-encoded, and
+      // httplib would refuse such a body over 8 KB with a misleading 413.
+      if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0) {
+        req.headers.erase("Content-Type");
+        req.headers.emplace("Content-Type", "application/json");
+        req.params.clear();
+      }
+    }
+    // Compression is the route wrapper's (server/compression.h), not httplib's.
+    req.headers.erase(kAcceptEncodingHeader);
+    if (auto it = req.headers.find("Accept-Encoding"); it != req.headers.end()) {
+      std::string accepted = it->second;
+      req.headers.erase("Accept-Encoding");
+      req.headers.emplace(kAcceptEncodingHeader, std::move(accepted));
+    }
   });
-  // Authorisation of mutating requests, before routing.
+  // Authorisation before routing: with a token every request but health needs it (reads too,
+  // unless --public-read).
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (options_.token.empty() || req.method == "GET" || req.method == "HEAD" || req.method == "OPTIONS") {
+    if (options_.token.empty() || req.path == "/api/v1/health") return httplib::Server::HandlerResponse::Unhandled;
+    const bool read = req.method == "GET" || req.method == "HEAD" || req.method == "OPTIONS";
+    if (read && options_.public_read) return httplib::Server::HandlerResponse::Unhandled;
+    // The dashboard's own files carry no data: they load so that it can ask for the token.
+    if (read && req.path.rfind("/api/", 0) != 0 && req.path != "/metrics") {
       return httplib::Server::HandlerResponse::Unhandled;
     }
     if (req.get_header_value("Authorization") == "Bearer " + options_.token) {
       return httplib::Server::HandlerResponse::Unhandled;
     }
-    SendError(res, 401, "unauthorized", "this server needs 'Authorization: Bearer <token>' for changes");
+    res.set_header("WWW-Authenticate", "Bearer realm=\"rulelab\"");
+    SendError(res, 401, "unauthorized", "this server needs 'Authorization: Bearer <token>'");
     metrics_.Request("auth", req.method, 401, 0);
     return httplib::Server::HandlerResponse::Handled;
   });
-  // Errors produced by httplib itself (no route, body too large, bad request line) get JSON.
+  // Errors produced by httplib itself (no route, bad request line) get JSON.
   s.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
-    if (res.status == 404) {
+    if (res.status == 404 && MethodNotAllowed(req.method, req.path, res)) {
+      // answered
+    } else if (res.status == 404) {
       SendError(res, 404, "not_found", "no such resource");
     } else if (res.status == 413) {
       SendError(res, 413, "too_large",
                 "the request body is larger than " + std::to_string(options_.limits.max_body_bytes) + " bytes");
-    } else if (res.status == 405) {
-      SendError(res, 405, "method_not_allowed", "this resource does not take " + req.method);
+    } else if (res.status == 416) {
+      SendError(res, 416, "bad_range", "the Range header cannot be satisfied");
     } else {
       SendError(res, res.status, "bad_request", "the request could not be understood");
     }
@@ -102,11 +123,27 @@ void App::ConfigureHttp() {
   });
 }
 
+bool App::MethodNotAllowed(const std::string& method, const std::string& path, httplib::Response& res) const {
+  std::string allow;
+  for (const Route& route : RouteTable()) {
+    if (route.kind == RouteKind::kFallback || method == route.method) continue;
+    if (!std::regex_match(path, std::regex(RouteRegex(route)))) continue;
+    if (allow.find(route.method) != std::string::npos) continue;
+    allow += (allow.empty() ? "" : ", ") + std::string(route.method);
+    if (std::string(route.method) == "GET") allow += ", HEAD";
+  }
+  if (allow.empty()) return false;
+  res.set_header("Allow", allow);
+  SendError(res, 405, "method_not_allowed", path + " does not take " + method + " (only " + allow + ")");
+  return true;
+}
+
 void App::RegisterRoutes() {
   for (const Route& route : RouteTable()) {
     auto handler = [this, &route](const httplib::Request& req, httplib::Response& res) {
       const auto t0 = std::chrono::steady_clock::now();
       route.handler(*services_, req, res);
+      CompressResponse(req.get_header_value(kAcceptEncodingHeader), res);
       if (route.kind != RouteKind::kApi) return;
       if (res.status == -1) res.status = 200;  // httplib's default, made explicit for the metrics
       metrics_.Request(route.path, req.method, res.status,
@@ -128,25 +165,16 @@ std::vector<RouteInfo> App::Routes() {
   return routes;
 }
 
-Result<int> App::Bind() {
-  const int port = options_.port == 0 ? http_->bind_to_any_port(options_.host) : options_.port;
-  if (options_.port != 0 && !http_->bind_to_port(options_.host, options_.port)) {
-    return Error::Io("cannot listen on " + options_.host + ":" + std::to_string(options_.port));
-  }
-  if (port < 0) return Error::Io("cannot listen on " + options_.host);
-  // Linux takes a second listen() on a listening socket as a new backlog.
-  if (listen_socket_ >= 0) ::listen(listen_socket_, SOMAXCONN);
-  return port;
-}
+Result<int> App::Bind() { return http_->Bind(options_.host, options_.port); }
 
-bool App::Listen() { return http_->listen_after_bind(); }
+bool App::Listen() { return http_->Run(); }
 
 void App::Stop() {
   if (stopping_.exchange(true)) return;
   events_.Close();
   if (jobs_) jobs_->CancelAll();
   if (experiments_) experiments_->Stop();
-  if (http_) http_->stop();
+  if (http_) http_->Stop();
 }
 
 Result<std::shared_ptr<Session>> App::NewSession(const api::SessionRequest& request) {

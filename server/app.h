@@ -25,11 +25,12 @@
 #include "server/worker_pool.h"
 
 namespace httplib {
-class Server;
+struct Response;
 }  // namespace httplib
 
 namespace rulelab::server {
 
+class ConnectionServer;
 class SessionRegistry;
 class Jobs;
 class Experiments;
@@ -67,6 +68,8 @@ class App {
   explicit App(const ServerOptions& options);
   void ConfigureHttp();
   void RegisterRoutes();
+  // 405 with Allow when another method of an API route matches `path`; false when none does.
+  bool MethodNotAllowed(const std::string& method, const std::string& path, httplib::Response& res) const;
 
   ServerOptions options_;
   std::unique_ptr<Store> store_;
@@ -81,8 +84,7 @@ class App {
   std::unique_ptr<Experiments> experiments_;
   std::unique_ptr<Pictures> pictures_;
   std::unique_ptr<Services> services_;
-  std::unique_ptr<httplib::Server> http_;
-  int listen_socket_ = -1;  // the bound socket, kept to widen its backlog
+  std::unique_ptr<ConnectionServer> http_;
   std::vector<std::string> restore_problems_;
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
@@ -28,12 +29,18 @@ class EventHub {
     bool closed = false;
   };
 
+  // At most `n` subscriptions at a time (each open stream holds an HTTP worker).
+  void set_max_subscribers(size_t n);
   // Every event of `topic` from now on is queued for the subscription (the oldest are dropped
   // beyond 1000 pending events: a slow client loses events, the server does not stall).
+  // nullptr when the hub holds its maximum of subscriptions.
   std::shared_ptr<Subscription> Subscribe(const std::string& topic);
   void Unsubscribe(const std::string& topic, const std::shared_ptr<Subscription>& s);
   // `data` is one line of JSON.
   void Publish(const std::string& topic, const std::string& event, const std::string& data);
+  // Closes the subscriptions of `topic` after the events already queued (its subject was
+  // deleted: the streams send what they have, then end).
+  void CloseTopic(const std::string& topic);
   // Wakes and closes every subscription (server shutdown).
   void Close();
   size_t subscribers() const;
@@ -42,6 +49,8 @@ class EventHub {
   mutable std::mutex mu_;
   std::map<std::string, std::vector<std::shared_ptr<Subscription>>> topics_;
   bool closed_ = false;
+  size_t max_subscribers_ = SIZE_MAX;
+  size_t count_ = 0;
 };
 
 }  // namespace rulelab::server

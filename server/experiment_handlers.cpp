@@ -32,12 +32,20 @@ void DeleteJob(Services& s, const httplib::Request& req, httplib::Response& res)
 }
 
 void CreateExperiment(Services& s, const httplib::Request& req, httplib::Response& res) {
+  // The contract requires a body: an empty one is a client that sent nothing by mistake, not a
+  // request for a 50-run experiment.
+  if (req.body.empty()) {
+    return SendError(res, Error::InvalidArgument("body: required (send {} for the defaults)"));
+  }
   auto request = api::ExperimentRequestFromBody(req.body);
   if (!request.ok()) return SendError(res, request.error());
   auto e = s.experiments.Prepare(request.value());
   if (!e.ok()) return SendError(res, e.error());
-  if (!s.experiments.Start(e.value())) {
-    return SendError(res, 409, "too_many_experiments", "the server holds its limit of experiments; delete one first");
+  if (Status started = s.experiments.Start(e.value()); !started.ok()) {
+    if (IsExperimentLimit(started.error())) {
+      return SendError(res, 409, "too_many_experiments", started.error().message());
+    }
+    return SendError(res, started.error());
   }
   res.set_header("Location", "/api/v1/experiments/" + e.value()->id());
   SendJson(res, 202, api::ExperimentBody(e.value()->Status(), false));
@@ -68,6 +76,7 @@ void DeleteExperiment(Services& s, const httplib::Request& req, httplib::Respons
   auto deleted = s.experiments.CancelOrDelete(e);
   if (!deleted.ok()) return SendError(res, deleted.error());
   if (!deleted.value()) return SendJson(res, 202, api::ExperimentBody(e->Status(), false));  // cancelling
+  s.events.CloseTopic("experiment:" + e->id());
   res.status = 204;
 }
 

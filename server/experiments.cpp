@@ -1,7 +1,6 @@
 #include "server/experiments.h"
 
 #include <chrono>
-#include <cstdlib>
 #include <thread>
 
 #include "api/world_spec.h"
@@ -47,16 +46,23 @@ Result<std::shared_ptr<Experiment>> Experiments::Prepare(const api::ExperimentRe
   return e;
 }
 
-bool Experiments::Start(const std::shared_ptr<Experiment>& e) {
+constexpr const char* kLimitField = "max_experiments";
+
+bool IsExperimentLimit(const Error& e) { return e.code() == ErrorCode::kSemantic && e.field() == kLimitField; }
+
+Status Experiments::Start(const std::shared_ptr<Experiment>& e) {
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (experiments_.size() >= limits_.max_experiments) return false;
-    e->id_ = "e" + std::to_string(next_++);
+    if (experiments_.size() >= limits_.max_experiments) {
+      return Error::Semantic("the server holds its limit of experiments; delete one first", kLimitField);
+    }
+    RULELAB_ASSIGN_OR_RETURN(const uint64_t n, store_.NextId("experiment"));
+    e->id_ = "e" + std::to_string(n);
+    RULELAB_RETURN_IF_ERROR(store_.CreateExperiment({e->id_, e->request_, "running", "", "", "", e->created_}, n));
     experiments_[e->id_] = e;
   }
-  Persist(*e);
   pool_.Submit([this, e] { Run(e); });
-  return true;
+  return Status::Ok();
 }
 
 void Experiments::Run(const std::shared_ptr<Experiment>& e) {
@@ -66,30 +72,38 @@ void Experiments::Run(const std::shared_ptr<Experiment>& e) {
   };
   auto result = RunExperiment(e->spec_, e->world_, &e->progress_);
   if (result.ok() && result.value().cancelled && e->interrupted_) return;  // it runs again at the next start
-  {
-    std::lock_guard<std::mutex> lock(e->mu_);
-    if (!result.ok()) {
-      e->status_ = "failed";
-      e->error_ = result.error().message();
-    } else {
-      e->status_ = result.value().cancelled ? "cancelled" : "done";
-      if (!result.value().cancelled) {
-        e->summary_ = api::SummaryText(result.value());
-        e->csv_ = StepsCsv(result.value());
-      }
-    }
+  if (!result.ok()) {
+    PersistEnd(e, "failed", "", "", result.error().message());
+  } else if (result.value().cancelled) {
+    PersistEnd(e, "cancelled", "", "", "");
+  } else {
+    PersistEnd(e, "done", api::SummaryText(result.value()), StepsCsv(result.value()), "");
   }
-  Persist(*e);
-  events_.Publish(topic, "done", api::ExperimentText(e->Status(), false));
 }
 
-void Experiments::Persist(const Experiment& e) {
-  StoredExperiment s;
-  {
-    std::lock_guard<std::mutex> lock(e.mu_);
-    s = {e.id_, e.request_, e.status_, e.summary_, e.csv_, e.error_, e.created_};
+void Experiments::PersistEnd(const std::shared_ptr<Experiment>& e, std::string status, std::string summary,
+                             std::string csv, std::string error) {
+  StoredExperiment s{e->id_, e->request_, std::move(status), std::move(summary), std::move(csv), std::move(error),
+                     e->created_};
+  // Shown only once committed: a client never sees "done" (or a CSV) that a restart loses.
+  while (true) {
+    Status saved = store_.SaveExperiment(s);
+    if (saved.ok()) break;
+    {
+      std::lock_guard<std::mutex> lock(e->mu_);
+      e->error_ = "the results are computed but cannot be stored yet (" + saved.error().message() + "); retrying";
+    }
+    for (int i = 0; i < 10 && !stopping_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (stopping_) return;  // still "running" in the store: the next start runs it again
   }
-  (void)store_.SaveExperiment(s);
+  {
+    std::lock_guard<std::mutex> lock(e->mu_);
+    e->status_ = s.status;
+    e->summary_ = std::move(s.summary);
+    e->csv_ = std::move(s.csv);
+    e->error_ = std::move(s.error);
+  }
+  events_.Publish("experiment:" + e->id_, "done", api::ExperimentText(e->Status(), false));
 }
 
 Status Experiments::Restore() {
@@ -97,7 +111,6 @@ Status Experiments::Restore() {
   std::vector<std::shared_ptr<Experiment>> to_resume;
   std::lock_guard<std::mutex> lock(mu_);
   for (const StoredExperiment& se : stored) {
-    next_ = std::max<uint64_t>(next_, std::strtoull(se.id.c_str() + 1, nullptr, 10) + 1);
     std::shared_ptr<Experiment> e;
     if (se.status == "running") {
       // The server stopped (or was killed) while it ran: run it again from its request.
@@ -162,6 +175,7 @@ size_t Experiments::Running() const {
 }
 
 void Experiments::Stop() {
+  stopping_ = true;
   std::lock_guard<std::mutex> lock(mu_);
   for (auto& [id, e] : experiments_) {
     if (!e->progress_.cancel.exchange(true)) e->interrupted_ = true;  // not cancelled by a client

@@ -21,10 +21,14 @@
 #include "engine/experiment/experiment.h"
 #include "server/events.h"
 #include "server/options.h"
+#include "server/session_registry.h"
 #include "server/store.h"
 #include "server/worker_pool.h"
 
 namespace rulelab::server {
+
+// True for Start's error at the limit of experiments (the contract's 409).
+bool IsExperimentLimit(const Error& e);
 
 class Experiment {
  public:
@@ -63,9 +67,10 @@ class Experiments {
   // An experiment ready to start, or what is wrong with the request: the spec (ValidateSpec),
   // then the world (WorldSpecFromRequest and MakeWorldFactory; uploaded data is no world).
   Result<std::shared_ptr<Experiment>> Prepare(const api::ExperimentRequest& request) const;
-  // Numbers ("e<n>"), persists and starts a prepared experiment; false, doing nothing, when the
-  // server holds its limit of experiments.
-  bool Start(const std::shared_ptr<Experiment>& e);
+  // Numbers ("e<n>", from the store's counter), persists and starts a prepared experiment.
+  // Fails, doing nothing and using no id up, when the server holds its limit of experiments
+  // (IsExperimentLimit) or the store cannot save it.
+  Status Start(const std::shared_ptr<Experiment>& e);
   std::shared_ptr<Experiment> Find(const std::string& id) const;
   std::vector<std::shared_ptr<Experiment>> All() const;  // in id order
   // A running experiment is cancelled: it stops after the run in progress and stays listed as
@@ -77,16 +82,20 @@ class Experiments {
 
  private:
   void Run(const std::shared_ptr<Experiment>& e);
-  void Persist(const Experiment& e);
+  // Stores an experiment's end; while the store refuses (a full disk) it stays "running" in
+  // memory and in the store, and this tries again every second until it is stored or the
+  // server stops (the next start then runs it again).
+  void PersistEnd(const std::shared_ptr<Experiment>& e, std::string status, std::string summary, std::string csv,
+                  std::string error);
 
   Store& store_;
   WorkerPool& pool_;
   EventHub& events_;
   const ServerLimits limits_;
   const std::string data_dir_;
-  mutable std::mutex mu_;  // guards the two below
-  std::map<std::string, std::shared_ptr<Experiment>> experiments_;
-  uint64_t next_ = 1;
+  std::atomic<bool> stopping_{false};
+  mutable std::mutex mu_;  // guards the one below; held while an id is taken and stored
+  std::map<std::string, std::shared_ptr<Experiment>, IdOrder> experiments_;
 };
 
 }  // namespace rulelab::server

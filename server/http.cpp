@@ -1,8 +1,14 @@
 #include "server/http.h"
 
 #include "api/server_json.h"
+#include "server/store.h"
 
 namespace rulelab::server {
+
+namespace {
+constexpr int kStreamCheckMs = 1000;   // how often a stream looks for a closed client
+constexpr int kKeepAliveMs = 15000;    // a comment after this long without events
+}  // namespace
 
 int HttpStatus(ErrorCode code) {
   switch (code) {
@@ -11,7 +17,7 @@ int HttpStatus(ErrorCode code) {
     case ErrorCode::kSemantic:
     case ErrorCode::kUnsupported: return 422;
     case ErrorCode::kNotFound: return 404;
-    case ErrorCode::kIo:
+    case ErrorCode::kIo: return 503;
     case ErrorCode::kInternal: return 500;
   }
   return 500;
@@ -24,6 +30,17 @@ void SendJson(httplib::Response& res, int status, std::string body) {
 }
 
 void SendError(httplib::Response& res, const Error& e) {
+  if (IsStorageFull(e)) {
+    return SendError(res, 507, "insufficient_storage",
+                     "the database's disk is full; nothing was changed (" + e.message() + ")");
+  }
+  if (e.code() == ErrorCode::kIo) {
+    // The store's messages name SQLite's reason and no paths; other I/O errors may name files.
+    const bool store = e.message().rfind("database:", 0) == 0;
+    return SendError(res, 503, "storage_unavailable",
+                     store ? "the database cannot be written; nothing was changed (" + e.message() + ")"
+                           : "a file the server needs could not be read");
+  }
   const int status = HttpStatus(e.code());
   if (status == 500) return SendError(res, 500, "internal_error", "the server could not complete the request");
   SendJson(res, status, api::ErrorBody(e));
@@ -69,22 +86,33 @@ Result<std::string> FormatParam(const httplib::Request& req, std::initializer_li
 void StreamEvents(httplib::Response& res, EventHub& events, const std::atomic<bool>& stopping,
                   const std::string& topic, std::string initial) {
   auto sub = events.Subscribe(topic);
+  if (!sub) {
+    return SendError(res, 503, "too_many_streams",
+                     "the server holds its limit of open event streams; close one or try again later");
+  }
   res.set_header("Cache-Control", "no-cache");
   res.set_header("X-Accel-Buffering", "no");
   res.set_chunked_content_provider(
       "text/event-stream",
-      [sub, &stopping, initial = std::move(initial)](size_t, httplib::DataSink& sink) mutable {
+      [sub, &stopping, initial = std::move(initial), quiet_ms = 0](size_t, httplib::DataSink& sink) mutable {
         if (!initial.empty()) {
           if (!sink.write(initial.data(), initial.size())) return false;
           initial.clear();
         }
+        // Wait in short slices, so that a client that has gone is noticed within a second
+        // (the stream's is_writable sees the peer's close) rather than at the next write.
         std::string text;
-        const bool open = sub->Wait(15000, &text);
-        if (text.empty()) text = ": keep-alive\n\n";  // also detects closed connections
-        if (!sink.write(text.data(), text.size())) return false;
+        const bool open = sub->Wait(kStreamCheckMs, &text);
+        if (!sink.is_writable()) return false;
+        quiet_ms = text.empty() ? quiet_ms + kStreamCheckMs : 0;
+        if (text.empty() && quiet_ms >= kKeepAliveMs) {
+          text = ": keep-alive\n\n";
+          quiet_ms = 0;
+        }
+        if (!text.empty() && !sink.write(text.data(), text.size())) return false;
         if (!open || stopping) {
-          sink.done();
-          return false;
+          sink.done();  // the subject was deleted or the server stops: end the stream cleanly
+          return true;
         }
         return true;
       },

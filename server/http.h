@@ -14,8 +14,8 @@
 
 namespace rulelab::server {
 
-// invalid argument, parse error → 400; semantic, unsupported → 422; not found → 404; I/O and
-// internal errors → 500.
+// invalid argument, parse error → 400; semantic, unsupported → 422; not found → 404; I/O
+// (the store) → 503, or 507 when the disk is full (SendError); internal errors → 500.
 int HttpStatus(ErrorCode code);
 
 // A JSON body (api/ writes it), moved into the response: long bodies are not copied again.
@@ -35,8 +35,10 @@ Result<long long> IntParam(const httplib::Request& req, const std::string& name,
 // ?format=, one of `allowed` (the first is the default).
 Result<std::string> FormatParam(const httplib::Request& req, std::initializer_list<const char*> allowed);
 
-// Answers with the event stream of `topic`, opened by `initial` (SSE text). The stream ends when
-// the client goes, the hub closes or `stopping` is set; a comment every 15 s keeps it alive.
+// Answers with the event stream of `topic`, opened by `initial` (SSE text), or 503 when the hub
+// holds its limit of streams. The stream ends when the client goes (noticed within a second),
+// the topic or the hub closes (after the events queued) or `stopping` is set; a comment after
+// 15 s without events keeps it alive.
 void StreamEvents(httplib::Response& res, EventHub& events, const std::atomic<bool>& stopping,
                   const std::string& topic, std::string initial);
 

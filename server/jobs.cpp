@@ -1,11 +1,44 @@
 #include "server/jobs.h"
 
+#include <algorithm>
 #include <future>
 
 namespace rulelab::server {
 
+namespace {
+const char* kStates[] = {"queued", "running", "done", "cancelled", "failed", "interrupted"};
+}  // namespace
+
+StoredJob Job::Stored() const {
+  StoredJob j{id_, session_, total_, start_step_, kStates[static_cast<int>(state_.load())], done_.load(), ""};
+  std::lock_guard<std::mutex> lock(mu_);
+  j.error = error_;
+  return j;
+}
+
+Status Jobs::Restore(const std::function<int64_t(const std::string&)>& steps_of) {
+  RULELAB_ASSIGN_OR_RETURN(auto stored, store_.Jobs());
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const StoredJob& sj : stored) {
+    auto job = std::make_shared<Job>(sj.id, sj.session, sj.steps, sj.start_step);
+    int state = 0;
+    while (state < 6 && sj.state != kStates[state]) ++state;
+    job->done_ = sj.done;
+    if (state >= 6 || state <= static_cast<int>(Job::State::kRunning)) {
+      job->state_ = Job::State::kInterrupted;
+      if (const int64_t steps = steps_of(sj.session); steps >= 0) {
+        job->done_ = static_cast<int>(std::clamp<int64_t>(steps - sj.start_step, 0, sj.steps));
+      }
+    } else {
+      job->state_ = static_cast<Job::State>(state);
+      job->error_ = sj.error;
+    }
+    jobs_[sj.id] = job;
+  }
+  return Status::Ok();
+}
+
 api::JobStatus Job::Status() const {
-  static const char* kStates[] = {"queued", "running", "done", "cancelled", "failed"};
   api::JobStatus s{id_, session_, total_, done_.load(), kStates[static_cast<int>(state_.load())], ""};
   std::lock_guard<std::mutex> lock(mu_);
   s.error = error_;
@@ -29,11 +62,20 @@ Result<HistoryRecord> Jobs::StepNow(const std::shared_ptr<Session>& s, const std
   return future.get();
 }
 
-std::shared_ptr<Job> Jobs::Start(const std::shared_ptr<Session>& s, int count) {
+Result<std::shared_ptr<Job>> Jobs::Start(const std::shared_ptr<Session>& s, int count) {
   std::shared_ptr<Job> job;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    job = std::make_shared<Job>("j" + std::to_string(next_++), s->id(), count);
+    auto n = store_.NextId("job");
+    Status stored = n.ok() ? Status::Ok() : Status(n.error());
+    if (n.ok()) {
+      job = std::make_shared<Job>("j" + std::to_string(n.value()), s->id(), count, s->steps());
+      stored = store_.CreateJob(job->Stored(), n.value());
+    }
+    if (!stored.ok()) {
+      s->EndStep();
+      return stored.error();
+    }
     jobs_[job->id()] = job;
   }
   pool_.Submit([this, s, job] { Run(s, job); });
@@ -43,7 +85,11 @@ std::shared_ptr<Job> Jobs::Start(const std::shared_ptr<Session>& s, int count) {
 void Jobs::Run(const std::shared_ptr<Session>& s, const std::shared_ptr<Job>& job) {
   job->state_ = Job::State::kRunning;
   for (int i = 0; i < job->total_; ++i) {
-    if (job->cancel_ || stopping_) {
+    if (stopping_) {  // the server stops under it: as after a kill, it ends where it got to
+      job->state_ = Job::State::kInterrupted;
+      break;
+    }
+    if (job->cancel_) {
       job->state_ = Job::State::kCancelled;
       break;
     }
@@ -58,6 +104,9 @@ void Jobs::Run(const std::shared_ptr<Session>& s, const std::shared_ptr<Job>& jo
     Published(*s, r.value());
   }
   if (job->state_ == Job::State::kRunning) job->state_ = Job::State::kDone;
+  // Every step it counts is committed already; were its end not stored, a restart lists it as
+  // interrupted at the same step.
+  (void)store_.UpdateJob(job->Stored());
   s->EndStep();
   events_.Publish("session:" + s->id(), "job", api::JobText(job->Status()));
 }

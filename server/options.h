@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <string>
 
+#include "server/connection_limits.h"
+
 namespace rulelab::server {
 
 struct ServerLimits {
@@ -23,8 +25,11 @@ struct ServerOptions {
   std::string web_dir = "web";
   std::string data_dir = "data";   // worlds/ and scenarios/
   std::string openapi_path = "api/openapi.yaml";
-  std::string token;               // when set, mutating requests need "Authorization: Bearer <token>"
-  size_t http_threads = 64;        // each open event stream holds one
+  std::string token;               // when set, every request but health needs "Authorization: Bearer <token>"
+  bool public_read = false;        // with a token: GETs stay open, only changes need it
+  // Connections: deadlines, caps and workers (server/connections.h). The body limit is
+  // limits.max_body_bytes.
+  ConnectionLimits connections;
   size_t step_threads = 0;         // 0: one per core
   // The scheduling class of the threads that step, learn and run experiments: "idle"
   // (SCHED_IDLE: only cores nothing else in the process's autogroup wants; requests preempt

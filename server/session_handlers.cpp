@@ -37,6 +37,9 @@ void CreateSession(Services& s, const httplib::Request& req, httplib::Response& 
   auto request = api::SessionRequestFromBody(req.body);
   if (!request.ok()) return SendError(res, request.error());
   auto session = s.sessions.Create(request.value());
+  if (!session.ok() && IsSessionLimit(session.error())) {
+    return SendError(res, 409, "too_many_sessions", session.error().message());
+  }
   if (!session.ok()) return SendError(res, session.error());
   res.set_header("Location", "/api/v1/sessions/" + session.value()->id());
   SendJson(res, 201, api::SessionBody(Summary(*session.value())));
@@ -62,6 +65,7 @@ void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& 
     return SendError(res, st.error());
   }
   s.events.Publish("session:" + session->id(), "deleted", api::SessionDeletedEvent(session->id()));
+  s.events.CloseTopic("session:" + session->id());  // its streams end after "deleted"
   res.status = 204;
 }
 
@@ -81,16 +85,26 @@ void PostSteps(Services& s, const httplib::Request& req, httplib::Response& res)
     return SendError(res, Error::Semantic("count: only " + std::to_string(*left) +
                                               " uploaded experiences are left to learn", "count"));
   }
-  if (session->failed()) return SendError(res, 409, "failed", "the session could not be saved earlier and is read-only");
   if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is already stepping");
+  if (session->failed()) {
+    // Its last step was not saved: continue from what the store holds (as a restart would).
+    auto fresh = s.sessions.Reload(session);
+    if (!fresh.ok()) {
+      session->EndStep();
+      return SendError(res, fresh.error());
+    }
+    session = std::move(fresh).value();
+    if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is already stepping");
+  }
   if (count == 1) {
     auto r = s.jobs.StepNow(session, action);
     if (!r.ok()) return SendError(res, r.error());
     return SendJson(res, 200, api::StepBody(r.value()));
   }
   auto job = s.jobs.Start(session, count);
-  res.set_header("Location", "/api/v1/jobs/" + job->id());
-  SendJson(res, 202, api::JobBody(job->Status()));
+  if (!job.ok()) return SendError(res, job.error());
+  res.set_header("Location", "/api/v1/jobs/" + job.value()->id());
+  SendJson(res, 202, api::JobBody(job.value()->Status()));
 }
 
 void GetState(Services& s, const httplib::Request& req, httplib::Response& res) {

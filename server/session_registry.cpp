@@ -1,7 +1,6 @@
 #include "server/session_registry.h"
 
 #include <chrono>
-#include <cstdlib>
 
 namespace rulelab::server {
 
@@ -16,30 +15,27 @@ double Now() {
 SessionRegistry::SessionRegistry(Store& store, const ServerLimits& limits, std::string data_dir)
     : store_(store), limits_(limits), data_dir_(std::move(data_dir)) {}
 
+constexpr const char* kLimitField = "max_sessions";
+
+bool IsSessionLimit(const Error& e) { return e.code() == ErrorCode::kSemantic && e.field() == kLimitField; }
+
 SessionEnvironment SessionRegistry::Environment() const { return {&store_, limits_, data_dir_}; }
+
+Result<std::unique_ptr<Session>> SessionRegistry::Rebuild(const StoredSession& ss) {
+  RULELAB_ASSIGN_OR_RETURN(api::SessionRequest request, api::SessionRequestFromBody(ss.config));
+  RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<Session> session, Session::Create(ss.id, request, ss.created, Environment()));
+  RULELAB_ASSIGN_OR_RETURN(auto snapshot, store_.LatestSnapshot(ss.id));
+  RULELAB_ASSIGN_OR_RETURN(auto steps, store_.Steps(ss.id));
+  RULELAB_RETURN_IF_ERROR(session->Restore(steps, snapshot));
+  return session;
+}
 
 Status SessionRegistry::RestoreAll(std::vector<std::string>& problems) {
   RULELAB_ASSIGN_OR_RETURN(auto stored, store_.Sessions());
   for (const StoredSession& ss : stored) {
-    const uint64_t n = std::strtoull(ss.id.c_str() + 1, nullptr, 10);
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      next_ = std::max(next_, n + 1);
-    }
-    auto request = api::SessionRequestFromBody(ss.config);
-    if (!request.ok()) {
-      problems.push_back(ss.id + ": " + request.error().message());
-      continue;
-    }
-    auto session = Session::Create(ss.id, request.value(), ss.created, Environment());
+    auto session = Rebuild(ss);
     if (!session.ok()) {
       problems.push_back(ss.id + ": " + session.error().message());
-      continue;
-    }
-    RULELAB_ASSIGN_OR_RETURN(auto snapshot, store_.LatestSnapshot(ss.id));
-    RULELAB_ASSIGN_OR_RETURN(auto steps, store_.Steps(ss.id));
-    if (Status s = session.value()->Restore(steps, snapshot); !s.ok()) {
-      problems.push_back(ss.id + ": " + s.error().message());
       continue;
     }
     std::lock_guard<std::mutex> lock(mu_);
@@ -49,22 +45,32 @@ Status SessionRegistry::RestoreAll(std::vector<std::string>& problems) {
 }
 
 Result<std::shared_ptr<Session>> SessionRegistry::Create(const api::SessionRequest& request) {
-  std::string id;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (sessions_.size() >= limits_.max_sessions) {
-      return Error(ErrorCode::kSemantic, "the server holds " + std::to_string(limits_.max_sessions) +
-                                             " sessions, its limit; delete one first");
-    }
-    id = "s" + std::to_string(next_++);
+  std::lock_guard<std::mutex> create(create_mu_);
+  if (size() >= limits_.max_sessions) {
+    return Error::Semantic("the server holds " + std::to_string(limits_.max_sessions) +
+                               " sessions, its limit; delete one first",
+                           kLimitField);
   }
+  RULELAB_ASSIGN_OR_RETURN(const uint64_t n, store_.NextId("session"));
+  const std::string id = "s" + std::to_string(n);
   const double created = Now();
   RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<Session> session, Session::Create(id, request, created, Environment()));
-  RULELAB_RETURN_IF_ERROR(store_.CreateSession({id, api::SessionRequestText(request), created}));
+  RULELAB_RETURN_IF_ERROR(store_.CreateSession({id, api::SessionRequestText(request), created}, n));
   std::shared_ptr<Session> s = std::move(session);
   std::lock_guard<std::mutex> lock(mu_);
   sessions_[id] = s;
   return s;
+}
+
+Result<std::shared_ptr<Session>> SessionRegistry::Reload(const std::shared_ptr<Session>& s) {
+  RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<Session> fresh,
+                           Rebuild({s->id(), api::SessionRequestText(s->request()), s->created()}));
+  std::shared_ptr<Session> shared = std::move(fresh);
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = sessions_.find(s->id());
+  if (it == sessions_.end() || it->second != s) return Error::NotFound("no session '" + s->id() + "'");
+  it->second = shared;
+  return shared;
 }
 
 std::shared_ptr<Session> SessionRegistry::Find(const std::string& id) const {

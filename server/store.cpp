@@ -59,7 +59,18 @@ constexpr const char* kSchema = R"sql(
   CREATE TABLE IF NOT EXISTS experiments (
     id TEXT PRIMARY KEY, spec TEXT NOT NULL, status TEXT NOT NULL, summary TEXT NOT NULL,
     csv TEXT NOT NULL, error TEXT NOT NULL, created REAL NOT NULL);
+  CREATE TABLE IF NOT EXISTS jobs (
+    id TEXT PRIMARY KEY, session TEXT NOT NULL, steps INTEGER NOT NULL, start_step INTEGER NOT NULL,
+    state TEXT NOT NULL, done INTEGER NOT NULL, error TEXT NOT NULL);
+  CREATE TABLE IF NOT EXISTS counters (kind TEXT PRIMARY KEY, next INTEGER NOT NULL);
+  -- Databases written before the counters existed: continue after the highest id stored.
+  INSERT OR IGNORE INTO counters SELECT 'session', COALESCE(MAX(CAST(SUBSTR(id, 2) AS INTEGER)), 0) + 1 FROM sessions;
+  INSERT OR IGNORE INTO counters
+    SELECT 'experiment', COALESCE(MAX(CAST(SUBSTR(id, 2) AS INTEGER)), 0) + 1 FROM experiments;
+  INSERT OR IGNORE INTO counters SELECT 'job', COALESCE(MAX(CAST(SUBSTR(id, 2) AS INTEGER)), 0) + 1 FROM jobs;
 )sql";
+
+constexpr const char* kFull = "database or disk is full";
 
 }  // namespace
 
@@ -79,6 +90,42 @@ Result<std::unique_ptr<Store>> Store::Open(const std::string& path) {
 
 Store::~Store() { sqlite3_close(db_); }
 
+bool IsStorageFull(const Error& e) {
+  return e.code() == ErrorCode::kIo && e.message().find(kFull) != std::string::npos;
+}
+
+template <class F>
+Status Store::Transaction(const char* what, F&& body) {
+  RULELAB_RETURN_IF_ERROR(Exec("BEGIN IMMEDIATE"));
+  if (!body()) {
+    Error e = DbError(db_, what);
+    (void)Exec("ROLLBACK");
+    return e;
+  }
+  if (Status committed = Exec("COMMIT"); !committed.ok()) {
+    (void)Exec("ROLLBACK");
+    return committed.error().WithContext(std::string("database: ") + what);
+  }
+  return Status::Ok();
+}
+
+bool Store::BumpCounter(const std::string& kind, uint64_t n) {
+  Statement st(db_, "INSERT INTO counters (kind, next) VALUES (?, ?) ON CONFLICT(kind) DO UPDATE SET next = "
+                    "MAX(next, excluded.next)");
+  return st.ok() && st.Bind(1, kind).Bind(2, static_cast<int64_t>(n + 1)).Step() == SQLITE_DONE;
+}
+
+Result<uint64_t> Store::NextId(const std::string& kind) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement st(db_, "SELECT next FROM counters WHERE kind = ?");
+  if (!st.ok()) return DbError(db_, "read counter");
+  st.Bind(1, kind);
+  const int rc = st.Step();
+  if (rc == SQLITE_DONE) return uint64_t{1};
+  if (rc != SQLITE_ROW) return DbError(db_, "read counter");
+  return static_cast<uint64_t>(st.Int(0));
+}
+
 Status Store::Exec(const std::string& sql) {
   char* message = nullptr;
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
@@ -89,29 +136,25 @@ Status Store::Exec(const std::string& sql) {
   return Status::Ok();
 }
 
-Status Store::CreateSession(const StoredSession& s) {
+Status Store::CreateSession(const StoredSession& s, uint64_t n) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement st(db_, "INSERT INTO sessions (id, config, created) VALUES (?, ?, ?)");
-  if (!st.ok() || st.Bind(1, s.id).Bind(2, s.config).Bind(3, s.created).Step() != SQLITE_DONE) {
-    return DbError(db_, "create session");
-  }
-  return Status::Ok();
+  return Transaction("create session", [&] {
+    Statement st(db_, "INSERT INTO sessions (id, config, created) VALUES (?, ?, ?)");
+    return st.ok() && st.Bind(1, s.id).Bind(2, s.config).Bind(3, s.created).Step() == SQLITE_DONE &&
+           BumpCounter("session", n);
+  });
 }
 
 Status Store::DeleteSession(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  RULELAB_RETURN_IF_ERROR(Exec("BEGIN IMMEDIATE"));
-  const char* statements[] = {"DELETE FROM steps WHERE session = ?", "DELETE FROM snapshots WHERE session = ?",
-                              "UPDATE sessions SET deleted = 1 WHERE id = ?"};
-  for (const char* sql : statements) {
-    Statement st(db_, sql);
-    if (!st.ok() || st.Bind(1, id).Step() != SQLITE_DONE) {
-      Error e = DbError(db_, "delete session");
-      (void)Exec("ROLLBACK");
-      return e;
+  return Transaction("delete session", [&] {
+    for (const char* sql : {"DELETE FROM steps WHERE session = ?", "DELETE FROM snapshots WHERE session = ?",
+                            "UPDATE sessions SET deleted = 1 WHERE id = ?"}) {
+      Statement st(db_, sql);
+      if (!st.ok() || st.Bind(1, id).Step() != SQLITE_DONE) return false;
     }
-  }
-  return Exec("COMMIT");
+    return true;
+  });
 }
 
 Result<std::vector<StoredSession>> Store::Sessions() {
@@ -128,31 +171,23 @@ Result<std::vector<StoredSession>> Store::Sessions() {
 Status Store::AppendStep(const std::string& session, const StoredStep& s,
                          const std::optional<std::string>& learner_snapshot) {
   std::lock_guard<std::mutex> lock(mutex_);
-  RULELAB_RETURN_IF_ERROR(Exec("BEGIN IMMEDIATE"));
-  auto fail = [&](const char* what) {
-    Error e = DbError(db_, what);
-    (void)Exec("ROLLBACK");
-    return e;
-  };
-  {
+  return Transaction("append step", [&] {
     Statement st(db_,
                  "INSERT INTO steps (session, step, action, experience, record, agent_rng) VALUES (?, ?, ?, ?, ?, ?)");
     if (!st.ok() || st.Bind(1, session).Bind(2, s.step).Bind(3, s.action).Bind(4, s.experience).Bind(5, s.record)
                             .Bind(6, s.agent_rng)
                             .Step() != SQLITE_DONE) {
-      return Status(fail("append step"));
+      return false;
     }
-  }
-  if (learner_snapshot) {
-    Statement st(db_, "INSERT OR REPLACE INTO snapshots (session, step, learner) VALUES (?, ?, ?)");
-    if (!st.ok() || st.Bind(1, session).Bind(2, s.step).Bind(3, *learner_snapshot).Step() != SQLITE_DONE) {
-      return Status(fail("save snapshot"));
+    if (!learner_snapshot) return true;
+    Statement snap(db_, "INSERT OR REPLACE INTO snapshots (session, step, learner) VALUES (?, ?, ?)");
+    if (!snap.ok() || snap.Bind(1, session).Bind(2, s.step).Bind(3, *learner_snapshot).Step() != SQLITE_DONE) {
+      return false;
     }
     // Older snapshots are not needed any more.
     Statement prune(db_, "DELETE FROM snapshots WHERE session = ? AND step < ?");
-    if (!prune.ok() || prune.Bind(1, session).Bind(2, s.step).Step() != SQLITE_DONE) return Status(fail("prune"));
-  }
-  return Exec("COMMIT");
+    return prune.ok() && prune.Bind(1, session).Bind(2, s.step).Step() == SQLITE_DONE;
+  });
 }
 
 Result<std::vector<StoredStep>> Store::Steps(const std::string& session, int64_t after) {
@@ -180,18 +215,63 @@ Result<std::optional<std::pair<int64_t, std::string>>> Store::LatestSnapshot(con
   return std::optional<std::pair<int64_t, std::string>>(std::pair{st.Int(0), st.Text(1)});
 }
 
-Status Store::SaveExperiment(const StoredExperiment& e) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Statement st(db_,
+namespace {
+
+bool WriteExperiment(sqlite3* db, const StoredExperiment& e) {
+  Statement st(db,
                "INSERT OR REPLACE INTO experiments (id, spec, status, summary, csv, error, created) "
                "VALUES (?, ?, ?, ?, ?, ?, ?)");
-  if (!st.ok() || st.Bind(1, e.id).Bind(2, e.spec).Bind(3, e.status).Bind(4, e.summary).Bind(5, e.csv)
-                          .Bind(6, e.error)
-                          .Bind(7, e.created)
-                          .Step() != SQLITE_DONE) {
-    return DbError(db_, "save experiment");
+  return st.ok() && st.Bind(1, e.id).Bind(2, e.spec).Bind(3, e.status).Bind(4, e.summary).Bind(5, e.csv)
+                            .Bind(6, e.error)
+                            .Bind(7, e.created)
+                            .Step() == SQLITE_DONE;
+}
+
+bool WriteJob(sqlite3* db, const StoredJob& j) {
+  Statement st(db,
+               "INSERT OR REPLACE INTO jobs (id, session, steps, start_step, state, done, error) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?)");
+  return st.ok() && st.Bind(1, j.id).Bind(2, j.session).Bind(3, int64_t{j.steps}).Bind(4, j.start_step)
+                            .Bind(5, j.state)
+                            .Bind(6, int64_t{j.done})
+                            .Bind(7, j.error)
+                            .Step() == SQLITE_DONE;
+}
+
+}  // namespace
+
+Status Store::CreateExperiment(const StoredExperiment& e, uint64_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Transaction("create experiment", [&] { return WriteExperiment(db_, e) && BumpCounter("experiment", n); });
+}
+
+Status Store::SaveExperiment(const StoredExperiment& e) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Transaction("save experiment", [&] { return WriteExperiment(db_, e); });
+}
+
+Status Store::CreateJob(const StoredJob& j, uint64_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Transaction("create job", [&] { return WriteJob(db_, j) && BumpCounter("job", n); });
+}
+
+Status Store::UpdateJob(const StoredJob& j) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Transaction("save job", [&] { return WriteJob(db_, j); });
+}
+
+Result<std::vector<StoredJob>> Store::Jobs() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement st(db_, "SELECT id, session, steps, start_step, state, done, error FROM jobs");
+  if (!st.ok()) return DbError(db_, "list jobs");
+  std::vector<StoredJob> out;
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) {
+    out.push_back({st.Text(0), st.Text(1), static_cast<int>(st.Int(2)), st.Int(3), st.Text(4),
+                   static_cast<int>(st.Int(5)), st.Text(6)});
   }
-  return Status::Ok();
+  if (rc != SQLITE_DONE) return DbError(db_, "list jobs");
+  return out;
 }
 
 Result<std::vector<StoredExperiment>> Store::Experiments() {

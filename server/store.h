@@ -6,7 +6,14 @@
 //   steps      per step: the experience, the history record, the agent's generator state
 //   snapshots  every few steps, the learner's whole state (api/learner_json.h), so that a
 //              restart replays only the steps since the last snapshot
-// and per experiment its spec, status and results.
+// per experiment its spec, status and results; per step job its session, size and state; and
+// the next number of each kind of id (counters), bumped in the transaction that stores the
+// row it names: an id is never reused, even after a restart or a deletion, and a create that
+// fails uses none up.
+//
+// Errors are kIo with a message "database: <what>: <SQLite's reason>" (no paths); a full disk
+// gives "database or disk is full" (IsStorageFull). SQLite rolls a failed transaction back and
+// the connection works again once there is room, so nothing here needs a restart.
 //
 // Thread-safe: one connection guarded by a mutex (SQLite serialises writers anyway).
 #pragma once
@@ -38,6 +45,16 @@ struct StoredSession {
   double created = 0;          // seconds since the epoch
 };
 
+struct StoredJob {
+  std::string id;
+  std::string session;
+  int steps = 0;               // asked for
+  int64_t start_step = 0;      // the session's steps when the job started
+  std::string state;           // "queued", "running", "done", "cancelled", "failed"
+  int done = 0;                // steps done when it ended
+  std::string error;
+};
+
 struct StoredExperiment {
   std::string id;
   std::string spec;            // JSON
@@ -48,6 +65,9 @@ struct StoredExperiment {
   double created = 0;
 };
 
+// True for the error of a write refused because the disk (or the database's size limit) is full.
+bool IsStorageFull(const Error& e);
+
 class Store {
  public:
   // Opens (creating if needed) the database at `path` (":memory:" for none).
@@ -56,7 +76,12 @@ class Store {
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
 
-  Status CreateSession(const StoredSession& s);
+  // The number the next id of `kind` ("session", "job", "experiment") gets. Read only: the
+  // create that stores the row bumps it.
+  Result<uint64_t> NextId(const std::string& kind);
+
+  // Stores a new session numbered `n` (its id is s<n>) and bumps the session counter past it.
+  Status CreateSession(const StoredSession& s, uint64_t n);
   Status DeleteSession(const std::string& id);
   Result<std::vector<StoredSession>> Sessions();
 
@@ -68,13 +93,25 @@ class Store {
   // The latest snapshot: its step and the learner JSON; nullopt when there is none.
   Result<std::optional<std::pair<int64_t, std::string>>> LatestSnapshot(const std::string& session);
 
-  Status SaveExperiment(const StoredExperiment& e);  // insert or replace
+  // A new job numbered `n` (j<n>), bumping the job counter; then its end.
+  Status CreateJob(const StoredJob& j, uint64_t n);
+  Status UpdateJob(const StoredJob& j);
+  Result<std::vector<StoredJob>> Jobs();
+
+  // A new experiment numbered `n` (e<n>), bumping the experiment counter.
+  Status CreateExperiment(const StoredExperiment& e, uint64_t n);
+  Status SaveExperiment(const StoredExperiment& e);  // replace
   Result<std::vector<StoredExperiment>> Experiments();
   Status DeleteExperiment(const std::string& id);
 
  private:
   explicit Store(sqlite3* db) : db_(db) {}
   Status Exec(const std::string& sql);
+  // Inside a transaction: counter `kind` becomes at least n + 1.
+  bool BumpCounter(const std::string& kind, uint64_t n);
+  // Runs `body` (statements) in one transaction; rolls back when it fails.
+  template <class F>
+  Status Transaction(const char* what, F&& body);
   std::mutex mutex_;
   sqlite3* db_;
 };

@@ -29,6 +29,7 @@ target_compile_definitions(rulelab_engine_tests PRIVATE RULELAB_SOURCE_DIR="${PR
 gtest_discover_tests(rulelab_engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(rulelab_api_tests
+  api/json_check_test.cpp
   api/json_mapping_test.cpp
   api/scenario_json_test.cpp
   api/requests_test.cpp

@@ -298,7 +298,7 @@ class ErrorTest(ServerTest):
 
 
 class SecurityTest(unittest.TestCase):
-    def test_token_guards_changes_but_not_reads(self):
+    def test_token_guards_changes(self):
         server = Server(token="s3cret")
         try:
             status, _, content = server.request("POST", "/api/v1/sessions", body=SLIPPERY,
@@ -308,7 +308,8 @@ class SecurityTest(unittest.TestCase):
             status, _, _ = server.request("POST", "/api/v1/sessions", body=SLIPPERY, headers={"Authorization": ""})
             self.assertEqual(status, 401)
             status, body = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)  # sends the token
-            status, _, _ = server.request("GET", f"/api/v1/sessions/{body['id']}")
+            status, _, _ = server.request("GET", f"/api/v1/sessions/{body['id']}",
+                                          headers={"Authorization": "Bearer s3cret"})
             self.assertEqual(status, 200)
             status, _, _ = server.request("DELETE", f"/api/v1/sessions/{body['id']}", headers={"Authorization": "x"})
             self.assertEqual(status, 401)

@@ -58,16 +58,31 @@ TEST(HttpStatusTest, EveryErrorCodeHasItsStatus) {
   EXPECT_EQ(HttpStatus(ErrorCode::kSemantic), 422);
   EXPECT_EQ(HttpStatus(ErrorCode::kUnsupported), 422);
   EXPECT_EQ(HttpStatus(ErrorCode::kNotFound), 404);
-  EXPECT_EQ(HttpStatus(ErrorCode::kIo), 500);
+  EXPECT_EQ(HttpStatus(ErrorCode::kIo), 503);  // the store could not write; 507 when its disk is full
   EXPECT_EQ(HttpStatus(ErrorCode::kInternal), 500);
 }
 
 TEST(HttpStatusTest, InternalErrorsShowNothingOfThemselves) {
   httplib::Response res;
   SendError(res, Error::Io("cannot open '/var/lib/secret.db'"));
+  EXPECT_EQ(res.status, 503);
+  EXPECT_EQ(res.body.find("secret"), std::string::npos) << res.body;
+  EXPECT_NE(res.body.find("storage_unavailable"), std::string::npos);
+  SendError(res, Error::Internal("broken invariant in /src/secret.cpp"));
   EXPECT_EQ(res.status, 500);
   EXPECT_EQ(res.body.find("secret"), std::string::npos) << res.body;
   EXPECT_NE(res.body.find("internal_error"), std::string::npos);
+}
+
+TEST(HttpStatusTest, StorageErrorsName503Or507AndTheirCause) {
+  httplib::Response res;
+  SendError(res, Error::Io("database: append step: database or disk is full"));
+  EXPECT_EQ(res.status, 507);
+  EXPECT_NE(res.body.find("insufficient_storage"), std::string::npos) << res.body;
+  EXPECT_NE(res.body.find("disk is full"), std::string::npos) << res.body;
+  SendError(res, Error::Io("database: append step: disk I/O error"));
+  EXPECT_EQ(res.status, 503);
+  EXPECT_NE(res.body.find("disk I/O error"), std::string::npos) << res.body;
   SendError(res, Error::InvalidArgument("count: must be in [1, 5]", "count"));
   EXPECT_EQ(res.status, 400);
   EXPECT_EQ(res.body, R"({"error":{"code":"invalid_argument","field":"count","message":"count: must be in [1, 5]"}})");

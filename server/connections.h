@@ -1,0 +1,96 @@
+// The server's connections: an epoll front end under httplib's routing (issue 13, item 5).
+//
+// cpp-httplib 0.11.4 gives every connection a pool thread for as long as the client likes: a
+// client sending one header line every 2 s, or an idle keep-alive socket, holds a thread, and
+// 64 of them lock everyone else out. Here one event thread owns every socket instead. It reads
+// each request's head and body into the connection's buffer under deadlines and caps, rejects
+// bad framing itself, and only hands a COMPLETE request to a worker, which runs httplib's
+// process_request (routing, handlers, response writing) over a Stream that reads from that
+// buffer and writes to the socket under a write deadline. The connection then goes back to the
+// event thread. An idle or slow connection costs its buffer, not a thread.
+//
+// Refused by the event thread (a JSON error body, then the connection closes):
+//   408  the head did not arrive within `header_timeout_ms` of its first byte (or of the
+//        connection), or the body within `body_timeout_ms` of the head
+//   431  more than `max_header_count` header lines, or a head longer than `max_header_bytes`
+//   400  a malformed request line or header line, a Content-Length given twice or not a
+//        number, a Transfer-Encoding on a request (only Content-Length frames a body here)
+//   411  a POST, PUT or PATCH without Content-Length (at once, not after a timeout)
+//   413  a body longer than `max_body_bytes`
+//   503  more than `max_connections` open connections
+// Idle keep-alive connections close after `idle_timeout_ms`. Pipelined requests are answered
+// in order, one at a time. Event streams (SSE) hold a worker each while they are open: the pool
+// has `stream_workers` for them besides `request_workers`, and the handlers bound the number of
+// streams (server/http.h, StreamSlots) so that requests always find a worker.
+//
+// Thread-safety: Bind, then Run on one thread; Stop from any thread.
+#pragma once
+
+#include <httplib.h>
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/core/result.h"
+#include "server/connection_limits.h"
+
+namespace rulelab::server {
+
+
+class ConnectionServer : public httplib::Server {
+ public:
+  explicit ConnectionServer(const ConnectionLimits& limits);
+  ~ConnectionServer() override;
+
+  // Listens on host:port (0: any free port) and returns the port.
+  Result<int> Bind(const std::string& host, int port);
+  // Serves until Stop(); returns false when it could not start.
+  bool Run();
+  void Stop();
+
+  // Called on the worker with each request before it is routed (server/app.cpp: ranges,
+  // compression, content types). Set before Run.
+  void set_request_setup(std::function<void(httplib::Request&)> f) { setup_ = std::move(f); }
+  // Called on the event thread with the status of each request it refuses (for the metrics).
+  void set_refused_handler(std::function<void(int)> f) { refused_ = std::move(f); }
+
+  // Connections open now (for the metrics).
+  size_t open_connections() const { return open_.load(); }
+
+  struct Connection;
+
+ private:
+  void Loop();
+  void Accept();
+  void OnReadable(const std::shared_ptr<Connection>& c);
+  // Looks at the buffered bytes: a complete request goes to a worker; a bad one is refused.
+  void Examine(const std::shared_ptr<Connection>& c);
+  void Refuse(const std::shared_ptr<Connection>& c, int status, const std::string& code, const std::string& message);
+  void Close(const std::shared_ptr<Connection>& c);
+  void Serve(const std::shared_ptr<Connection>& c);  // on a worker
+  void Handback(const std::shared_ptr<Connection>& c);
+  void Wake();
+  bool StartRunningFlag();
+  void StopRunningFlag();
+
+  const ConnectionLimits limits_;
+  std::function<void(httplib::Request&)> setup_;
+  std::function<void(int)> refused_;
+  int listen_fd_ = -1;
+  int epoll_fd_ = -1;
+  int wake_fd_ = -1;
+  std::atomic<bool> stopping_{false};
+  std::atomic<size_t> open_{0};
+  std::unique_ptr<httplib::ThreadPool> workers_;
+  std::thread running_flag_;  // httplib's own accept loop, on an unreachable socket
+  std::mutex handback_mu_;
+  std::vector<std::shared_ptr<Connection>> handback_;  // back from workers, for the event thread
+};
+
+}  // namespace rulelab::server

@@ -1,0 +1,367 @@
+"""The hostile-client suite (issue 13): each test reproduces one reported defect against the
+real `rulelab serve` over real HTTP (raw sockets where a client misbehaves) and fails if it
+comes back. docs/reliability.md lists the items with their before and after.
+
+Run: RULELAB=build/cli/rulelab RULELAB_SOURCE_DIR=. python3 tests/server/hostile_test.py
+"""
+
+import json
+import os
+import socket
+import time
+import unittest
+
+from support import Contract, Server
+
+CONTRACT = Contract()
+SLIPPERY = {"world": {"kind": "rules", "name": "slippery"}, "seed": 7}
+
+
+def raw_exchange(port, data, timeout=5.0, read_until_close=True):
+    """Sends `data` on a fresh connection and returns everything read until the server closes
+    it (or `timeout` passes)."""
+    s = socket.create_connection(("127.0.0.1", port), timeout=timeout)
+    try:
+        s.sendall(data)
+        out = b""
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            try:
+                chunk = s.recv(65536)
+            except socket.timeout:
+                break
+            if not chunk:
+                break
+            out += chunk
+            if not read_until_close:
+                break
+        return out
+    finally:
+        s.close()
+
+
+def status_of(response):
+    return int(response.split(b" ", 2)[1]) if response.startswith(b"HTTP/1.1 ") else None
+
+
+# Short deadlines and small caps, so that the slow-client tests take a second, not minutes.
+SHORT = ["--header-timeout-ms", "800", "--body-timeout-ms", "800", "--idle-timeout-ms", "1000",
+         "--max-streams", "6", "--threads", "4", "--max-headers", "50"]
+
+
+def metric(server, name):
+    _, _, content = server.request("GET", "/metrics")
+    for line in content.decode().splitlines():
+        if line.startswith(name + " "):
+            return float(line.split()[1])
+    return None
+
+
+def open_stream(port, path):
+    s = socket.create_connection(("127.0.0.1", port), timeout=5)
+    s.sendall(f"GET {path} HTTP/1.1\r\nHost: x\r\n\r\n".encode())
+    return s
+
+
+def read_some(s, want, timeout=5.0):
+    s.settimeout(timeout)
+    out = b""
+    deadline = time.time() + timeout
+    while want not in out and time.time() < deadline:
+        try:
+            chunk = s.recv(65536)
+        except socket.timeout:
+            break
+        if not chunk:
+            break
+        out += chunk
+    return out
+
+
+class HostileTest(unittest.TestCase):
+    server = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.server = Server(extra_args=SHORT)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.stop()
+
+    def assertAlive(self):
+        self.assertTrue(self.server.alive(), "the server died")
+        self.server.json("GET", "/api/v1/health", expect=200)
+
+
+class CrashTest(HostileTest):
+    """Item 1: deeply nested JSON inside a data world's experiences overflowed the stack."""
+
+    def test_deep_experiences_are_a_bad_request_not_a_crash(self):
+        d = 100000
+        body = ('{"world":{"kind":"data","symbols":"x","experiences":[' + '{"pre":' * d + "1" + "}" * d + "]}}").encode()
+        for path in ("/api/v1/sessions", "/api/v1/experiments"):
+            status, _, content = self.server.request("POST", path, raw=body, headers={"Content-Type": "application/json"})
+            self.assertEqual(status, 400, content[:300])
+            self.assertIn("nested deeper than", json.loads(content)["error"]["message"])
+        self.assertAlive()
+
+
+    def test_json_nul_and_trailing_garbage_are_refused(self):
+        for raw in (b"{}\x00garbage", b"{} {}"):
+            status, _, content = self.server.request("POST", "/api/v1/sessions", raw=raw,
+                                                     headers={"Content-Type": "application/json"})
+            self.assertEqual(status, 400, content)
+
+
+class MetricsTest(HostileTest):
+    """Item 4: /metrics was cut off mid-line."""
+
+    def test_the_exposition_is_complete(self):
+        self.server.request("GET", "/api/v1/health")
+        _, headers, content = self.server.request("GET", "/metrics")
+        text = content.decode()
+        self.assertTrue(text.endswith("\n"))
+        for gauge in ("rulelab_sessions", "rulelab_steps_total", "rulelab_learn_seconds_total",
+                      "rulelab_experiments_running", "rulelab_event_subscribers"):
+            self.assertIn(f"# TYPE {gauge} ", text)
+            self.assertIsNotNone(metric(self.server, gauge), gauge)
+        for line in text.splitlines():
+            self.assertTrue(line.startswith("#") or len(line.rsplit(" ", 1)) == 2, line)
+
+
+class SlowClientTest(HostileTest):
+    """Items 5 and 6: slow and idle clients, header floods, event streams."""
+
+    def health_ms(self):
+        t0 = time.time()
+        self.server.json("GET", "/api/v1/health", expect=200, timeout=5)
+        return 1000 * (time.time() - t0)
+
+    def test_slow_and_idle_clients_do_not_lock_others_out(self):
+        socks = []
+        try:
+            for i in range(100):  # more than the 4 request threads, and more than the old 64
+                s = socket.create_connection(("127.0.0.1", self.server.port))
+                if i % 2 == 0:
+                    s.sendall(b"GET /api/v1/health HTTP/1.1\r\nX-Slow: 1\r\n")  # a head that never ends
+                socks.append(s)
+            self.assertLess(max(self.health_ms() for _ in range(10)), 500)
+        finally:
+            for s in socks:
+                s.close()
+
+    def test_a_slow_head_gets_408_at_its_deadline(self):
+        s = socket.create_connection(("127.0.0.1", self.server.port), timeout=5)
+        t0 = time.time()
+        s.sendall(b"GET /api/v1/health HTTP/1.1\r\n")
+        got = b""
+        for _ in range(10):  # one header line every 0.3 s: each arrives well within any per-read timeout
+            try:
+                s.sendall(b"X-Drip: 1\r\n")
+            except OSError:
+                break
+            time.sleep(0.3)
+        got = read_some(s, b"}", timeout=3)
+        s.close()
+        self.assertEqual(status_of(got), 408, got)
+        self.assertLess(time.time() - t0, 3.5)
+
+    def test_a_slow_body_gets_408(self):
+        got = raw_exchange(self.server.port, b"POST /api/v1/sessions HTTP/1.1\r\nContent-Length: 100\r\n\r\n{", timeout=4)
+        self.assertEqual(status_of(got), 408, got)
+
+    def test_too_many_header_lines_or_bytes_get_431(self):
+        head = b"GET /api/v1/health HTTP/1.1\r\n" + b"".join(b"X-%d: y\r\n" % i for i in range(200)) + b"\r\n"
+        self.assertEqual(status_of(raw_exchange(self.server.port, head)), 431)
+        head = b"GET /api/v1/health HTTP/1.1\r\nX-Big: " + b"y" * 200000 + b"\r\n\r\n"
+        self.assertEqual(status_of(raw_exchange(self.server.port, head)), 431)
+        self.assertAlive()
+
+    def test_event_streams_are_bounded_and_closed_streams_are_noticed(self):
+        sid = self.server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+        streams = [open_stream(self.server.port, f"/api/v1/sessions/{sid}/events") for _ in range(6)]
+        try:
+            for s in streams:
+                self.assertIn(b"event: hello", read_some(s, b"event: hello"))
+            extra = raw_exchange(self.server.port, f"GET /api/v1/sessions/{sid}/events HTTP/1.1\r\n\r\n".encode(),
+                                 read_until_close=False)
+            self.assertEqual(status_of(extra), 503, extra)
+            self.assertIn(b"too_many_streams", extra)
+            self.assertLess(self.health_ms(), 500)  # requests still find a thread
+            streams.pop().close()
+            deadline = time.time() + 3
+            while metric(self.server, "rulelab_event_subscribers") != 5 and time.time() < deadline:
+                time.sleep(0.1)
+            self.assertEqual(metric(self.server, "rulelab_event_subscribers"), 5)
+        finally:
+            for s in streams:
+                s.close()
+
+    def test_a_stream_ends_after_its_sessions_deleted_event(self):
+        sid = self.server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+        s = open_stream(self.server.port, f"/api/v1/sessions/{sid}/events")
+        try:
+            self.assertIn(b"event: hello", read_some(s, b"event: hello"))
+            self.server.request("DELETE", f"/api/v1/sessions/{sid}")
+            got = read_some(s, b"0\r\n\r\n", timeout=3)
+            self.assertIn(b"event: deleted", got)
+            self.assertTrue(got.endswith(b"0\r\n\r\n"), got)  # the chunked stream's end
+        finally:
+            s.close()
+
+
+class StatusTest(HostileTest):
+    """Item 7: statuses and framing."""
+
+    def test_form_encoded_bodies_over_8kb_are_read_as_json(self):
+        body = json.dumps({"world": {"kind": "rules", "name": "slippery"}, "name": "x" * 150}) + " " * 9000
+        status, _, content = self.server.request("POST", "/api/v1/sessions", raw=body.encode(),
+                                                 headers={"Content-Type": "application/x-www-form-urlencoded"})
+        self.assertEqual(status, 201, content[:300])
+
+    def test_wrong_methods_get_405_with_allow(self):
+        status, headers, content = self.server.request("DELETE", "/api/v1/health")
+        self.assertEqual(status, 405)
+        self.assertEqual(headers["allow"], "GET, HEAD")
+        status, headers, _ = self.server.request("PUT", "/api/v1/sessions", raw=b"{}")
+        self.assertEqual(status, 405)
+        self.assertEqual(headers["allow"], "GET, HEAD, POST")
+
+    def test_range_is_ignored_on_api_routes(self):
+        _, _, full = self.server.request("GET", "/api/v1/openapi.yaml")
+        status, headers, content = self.server.request("GET", "/api/v1/openapi.yaml", headers={"Range": "bytes=0-9"})
+        self.assertEqual(status, 200)
+        self.assertNotIn("content-range", headers)
+        self.assertEqual(content, full)
+
+    def test_framing_errors_are_refused_at_once(self):
+        dup = b"POST /api/v1/sessions HTTP/1.1\r\nContent-Length: 2\r\nContent-Length: 2\r\n\r\n{}"
+        self.assertEqual(status_of(raw_exchange(self.server.port, dup)), 400)
+        te = b"POST /api/v1/sessions HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n"
+        self.assertEqual(status_of(raw_exchange(self.server.port, te)), 400)
+        t0 = time.time()
+        self.assertEqual(status_of(raw_exchange(self.server.port, b"POST /api/v1/sessions HTTP/1.1\r\n\r\n")), 411)
+        self.assertLess(time.time() - t0, 0.5)
+
+    def test_pipelined_requests_are_all_answered_in_order(self):
+        one = b"GET /api/v1/health HTTP/1.1\r\nHost: x\r\n\r\n"
+        last = b"GET /api/v1/sessions/nope HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n"
+        got = raw_exchange(self.server.port, one * 3 + last)
+        self.assertEqual(got.count(b"HTTP/1.1 200 OK"), 3, got)
+        self.assertEqual(got.count(b"HTTP/1.1 404"), 1)
+        self.assertLess(got.rfind(b"HTTP/1.1 200"), got.find(b"HTTP/1.1 404"))
+
+
+class LimitTest(unittest.TestCase):
+    """Items 7 and 8: the session limit's status, ids and order."""
+
+    def test_limit_409_ids_not_used_up_and_number_order(self):
+        server = Server(extra_args=["--max-sessions", "11"])
+        try:
+            ids = []
+            for i in range(10):
+                if i == 3:  # a rejected create between creates
+                    server.json("POST", "/api/v1/sessions", {"world": {"kind": "nope"}}, expect=400)
+                ids.append(server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"])
+            self.assertEqual(ids, [f"s{i}" for i in range(1, 11)])
+            listed = [s["id"] for s in server.json("GET", "/api/v1/sessions", expect=200)[1]["sessions"]]
+            self.assertEqual(listed, ids)
+            server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)
+            _, body = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=409)
+            self.assertEqual(body["error"]["code"], "too_many_sessions")
+            # Deleting the newest and restarting does not give its id out again.
+            server.request("DELETE", "/api/v1/sessions/s11")
+            server.stop()
+            server.restart()
+            self.assertEqual(server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"], "s12")
+        finally:
+            server.stop()
+
+    def test_experiments_need_a_body_and_known_modes(self):
+        server = Server()
+        try:
+            _, body = server.json("POST", "/api/v1/experiments", expect=400)
+            self.assertIn("body", body["error"]["message"])
+            _, body = server.json("POST", "/api/v1/experiments", {"learner": {"mode": "sideways"}}, expect=400)
+            self.assertEqual(body["error"]["field"], "learner.mode")
+        finally:
+            server.stop()
+
+
+class JobTest(unittest.TestCase):
+    """Item 3: job ids persisted; an interrupted job shows where it got to."""
+
+    def test_a_killed_job_is_interrupted_and_its_id_is_not_reused(self):
+        server = Server()
+        try:
+            sid = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            _, body = server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 10000}, expect=202)
+            jid = body["job"]["id"]
+            deadline = time.time() + 30
+            while server.json("GET", f"/api/v1/jobs/{jid}", expect=200)[1]["job"]["done"] < 20 and time.time() < deadline:
+                time.sleep(0.05)
+            server.kill()
+            server.restart()
+            _, body = server.json("GET", f"/api/v1/jobs/{jid}", expect=200)
+            job = body["job"]
+            self.assertEqual(job["state"], "interrupted")
+            steps = server.json("GET", f"/api/v1/sessions/{sid}", expect=200)[1]["steps"]
+            self.assertEqual(job["done"], steps)
+            self.assertGreaterEqual(steps, 20)
+            CONTRACT.validate("GET", "/api/v1/jobs/{id}", 200, body)
+            _, body = server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 2}, expect=202)
+            self.assertNotEqual(body["job"]["id"], jid)
+        finally:
+            server.stop()
+
+
+class TokenTest(unittest.TestCase):
+    """Item 10: --token protects reads; --public-read keeps them open."""
+
+    def test_reads_need_the_token(self):
+        server = Server(token="s3cret")
+        try:
+            sid = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            for path in (f"/api/v1/sessions/{sid}", f"/api/v1/sessions/{sid}/state", f"/api/v1/sessions/{sid}/rules",
+                         f"/api/v1/sessions/{sid}/experiences", "/api/v1/sessions", "/api/v1/experiments", "/metrics",
+                         f"/api/v1/sessions/{sid}/events"):
+                status, headers, _ = server.request("GET", path)
+                self.assertEqual(status, 401, path)
+                self.assertTrue(headers.get("www-authenticate", "").startswith("Bearer"), path)
+            server.json("GET", "/api/v1/health", expect=200)
+            server.json("GET", f"/api/v1/sessions/{sid}", expect=200, headers={"Authorization": "Bearer s3cret"})
+        finally:
+            server.stop()
+
+    def test_public_read_keeps_reads_open(self):
+        server = Server(token="s3cret", extra_args=["--public-read"])
+        try:
+            sid = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            server.json("GET", f"/api/v1/sessions/{sid}", expect=200)
+            status, headers, _ = server.request("DELETE", f"/api/v1/sessions/{sid}", headers={"Authorization": "x"})
+            self.assertEqual(status, 401)
+        finally:
+            server.stop()
+
+
+class CompressionTest(HostileTest):
+    """Item 11: compression by size, brotli at a low quality."""
+
+    def test_large_bodies_are_compressed_small_ones_not(self):
+        import gzip
+        _, _, plain = self.server.request("GET", "/api/v1/openapi.yaml")
+        status, headers, content = self.server.request("GET", "/api/v1/openapi.yaml", headers={"Accept-Encoding": "gzip"})
+        self.assertEqual(headers.get("content-encoding"), "gzip")
+        self.assertEqual(gzip.decompress(content), plain)
+        _, headers, content = self.server.request("GET", "/api/v1/openapi.yaml", headers={"Accept-Encoding": "gzip, br"})
+        self.assertEqual(headers.get("content-encoding"), "br")
+        self.assertLess(len(content), len(plain) / 3)
+        _, headers, _ = self.server.request("GET", "/api/v1/health", headers={"Accept-Encoding": "gzip, br"})
+        self.assertNotIn("content-encoding", headers)
+        _, headers, _ = self.server.request("GET", "/api/v1/openapi.yaml", headers={"Accept-Encoding": "br;q=0, gzip"})
+        self.assertEqual(headers.get("content-encoding"), "gzip")
+
+
+if __name__ == "__main__":
+    unittest.main()
