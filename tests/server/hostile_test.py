@@ -363,5 +363,109 @@ class CompressionTest(HostileTest):
         self.assertEqual(headers.get("content-encoding"), "gzip")
 
 
+class DiskFullTest(unittest.TestCase):
+    """Item 2: with the database's disk full every write path answers 507 and changes nothing;
+    nothing acknowledged is lost; once there is room again the server works on without a
+    restart. A 2 MiB tmpfs mounted for the test (needs root; skipped with a message if not)."""
+
+    def setUp(self):
+        import subprocess
+        import tempfile
+        self.mnt = tempfile.mkdtemp(prefix="rulelab-full-")
+        r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", self.mnt], capture_output=True)
+        if r.returncode != 0:
+            self.skipTest("cannot mount a small tmpfs here (needs root): " + r.stderr.decode().strip())
+
+    def tearDown(self):
+        import subprocess
+        subprocess.run(["umount", "-l", self.mnt], capture_output=True)
+
+    def fill(self):
+        with open(os.path.join(self.mnt, "filler"), "wb") as f:
+            try:
+                while True:
+                    f.write(b"\0" * 65536)
+                    f.flush()
+            except OSError:
+                pass
+
+    def free(self):
+        os.remove(os.path.join(self.mnt, "filler"))
+
+    def test_every_write_path_while_full_and_after(self):
+        server = Server(db=os.path.join(self.mnt, "rulelab.db"))
+        try:
+            sid = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+            victim = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            small_experiment = {"world": {"kind": "rules", "name": "slippery"}, "runs": 1, "steps": 3,
+                                "settings": ["incremental+exact"]}
+            self.fill()
+            answers = {}
+            for name, (method, path, body) in {
+                "session create": ("POST", "/api/v1/sessions", SLIPPERY),
+                "step": ("POST", f"/api/v1/sessions/{sid}/steps", {}),
+                "job": ("POST", f"/api/v1/sessions/{sid}/steps", {"count": 5}),
+                "experiment": ("POST", "/api/v1/experiments", small_experiment),
+                "delete": ("DELETE", f"/api/v1/sessions/{victim}", None),
+            }.items():
+                status, _, content = server.request(method, path, body=body)
+                answers[name] = status
+                if status >= 400:
+                    self.assertIn(json.loads(content)["error"]["code"], ("insufficient_storage", "storage_unavailable"))
+            self.assertEqual(answers, {k: 507 for k in answers}, answers)
+            _, s = server.json("GET", f"/api/v1/sessions/{sid}", expect=200)
+            self.assertEqual(s["steps"], 1)  # the refused step is not shown
+            self.assertEqual(server.json("GET", "/api/v1/experiments", expect=200)[1]["experiments"], [])
+            self.free()
+            # Room again: every path works, without a restart, and ids were not used up.
+            self.assertEqual(server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"], "s3")
+            _, body = server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+            self.assertEqual(body["step"]["step"], 2)
+            _, body = server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 3}, expect=202)
+            self.assertEqual(body["job"]["id"], "j1")
+            self.assertEqual(server.wait_job("j1")["state"], "done")
+            _, body = server.json("POST", "/api/v1/experiments", small_experiment, expect=202)
+            self.assertEqual(body["experiment"]["id"] if "experiment" in body else body["id"], "e1")
+            server.json("DELETE", f"/api/v1/sessions/{victim}", expect=None)
+            self.assertEqual(server.request("GET", f"/api/v1/sessions/{victim}")[0], 404)
+            # Everything acknowledged survives a kill.
+            history = server.request("GET", f"/api/v1/sessions/{sid}/history")[2]
+            server.kill()
+            server.restart()
+            self.assertEqual(server.request("GET", f"/api/v1/sessions/{sid}/history")[2], history)
+        finally:
+            server.stop()
+
+    def test_a_finished_experiment_is_not_done_until_stored(self):
+        server = Server(db=os.path.join(self.mnt, "rulelab.db"))
+        try:
+            e = {"world": {"kind": "rules", "name": "slippery"}, "runs": 2, "steps": 60, "settings": ["incremental+exact"]}
+            _, body = server.json("POST", "/api/v1/experiments", e, expect=202)
+            eid = body["experiment"]["id"] if "experiment" in body else body["id"]
+            self.fill()
+            time.sleep(3)  # it finishes computing while the disk is full
+            _, body = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+            exp = body.get("experiment", body)
+            self.assertNotEqual(exp["status"], "done", exp)
+            self.assertIn("cannot be stored yet", json.dumps(exp))  # computed, waiting for room
+            self.assertEqual(server.request("GET", f"/api/v1/experiments/{eid}?format=csv")[0], 409)
+            self.free()
+            deadline = time.time() + 20
+            while time.time() < deadline:
+                exp = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)[1]
+                exp = exp.get("experiment", exp)
+                if exp["status"] == "done":
+                    break
+                time.sleep(0.2)
+            self.assertEqual(exp["status"], "done")
+            server.kill()
+            server.restart()
+            exp = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)[1]
+            self.assertEqual(exp.get("experiment", exp)["status"], "done")
+        finally:
+            server.stop()
+
+
 if __name__ == "__main__":
     unittest.main()
