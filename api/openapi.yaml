@@ -11,7 +11,7 @@ info:
     or unknown members, or bad framing (a Content-Length given twice, a Transfer-Encoding on a
     request); 401 missing token (with `WWW-Authenticate: Bearer`); 404 unknown resource; 405
     a method the resource does not take (with `Allow`); 408 the request's headers or body did
-    not arrive within the server's deadlines; 409 busy or at a limit; 411 a POST without
+    not arrive within the server's deadlines; 409 busy, at a limit, or a session stored damaged; 411 a POST without
     Content-Length; 413 body too large; 422 meaningful but impossible (an action on an object
     that does not exist); 431 too many header lines or header bytes; 503 the database cannot be
     written, or the server holds its limit of connections or event streams; 507 the database's
@@ -654,6 +654,8 @@ components:
         created: {type: number, description: seconds since the epoch}
         config:
           type: object
+          nullable: true
+          description: null only for a damaged session
           required: [world, learner, seed]
           properties:
             world: {$ref: "#/components/schemas/WorldRequest"}
@@ -666,6 +668,11 @@ components:
         steps_left: {type: integer, minimum: 0, description: "data sessions: uploaded experiences not yet learned"}
         failed: {type: boolean}
         last_step: {$ref: "#/components/schemas/HistoryRecord"}
+        damaged:
+          type: string
+          description: >-
+            The stored session could not be restored (why); it serves no reads (409 damaged)
+            and can be deleted.
     HistoryRecord:
       type: object
       required: [step, action, learn_ms, step_ms, score, experiences_seen, experiences_stored, rules, changed_rules, state_changed]

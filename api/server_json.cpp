@@ -17,9 +17,10 @@ Json LabelsJson(const std::vector<PictureLabel>& labels) {
 }
 
 Json SessionJson(const SessionSummary& s) {
-  Json j = {{"id", s.id},       {"created", s.created}, {"config", ToJson(*s.request)},
+  Json j = {{"id", s.id},       {"created", s.created}, {"config", s.request ? ToJson(*s.request) : Json()},
             {"steps", s.steps}, {"busy", s.busy},       {"has_world", s.has_world}};
-  if (!s.request->name.empty()) j["name"] = s.request->name;
+  if (s.request && !s.request->name.empty()) j["name"] = s.request->name;
+  if (!s.damaged.empty()) j["damaged"] = s.damaged;
   if (s.steps_left) j["steps_left"] = *s.steps_left;
   if (s.failed) j["failed"] = true;
   if (s.last_step) j["last_step"] = ToJson(*s.last_step);

@@ -32,8 +32,11 @@ struct SessionSummary {
   std::optional<size_t> steps_left;       // data sessions
   bool failed = false;
   std::optional<HistoryRecord> last_step;
+  // A stored session that could not be restored: why (request is then null, config is null).
+  std::string damaged;
 };
-// {"id","created","config","steps","busy","has_world"[,"name"][,"steps_left"][,"failed"][,"last_step"]}
+// {"id","created","config","steps","busy","has_world"[,"name"][,"steps_left"][,"failed"][,"last_step"]
+//  [,"damaged"]}; a damaged session's config is null.
 std::string SessionBody(const SessionSummary& s);
 std::string SessionListBody(const std::vector<SessionSummary>& all);  // {"sessions":[...]}
 std::string StepBody(const HistoryRecord& r);                         // {"step":record}

@@ -29,8 +29,15 @@ std::string HistoryCsv(const std::vector<HistoryRecord>& history) {
 
 std::shared_ptr<Session> SessionOr404(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto session = s.sessions.Find(req.matches[1]);
-  if (!session) SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
-  return session;
+  if (session) return session;
+  if (auto why = s.sessions.Damaged(req.matches[1])) {
+    SendError(res, 409, "damaged",
+              "session '" + std::string(req.matches[1]) + "' is stored damaged and cannot be read (" + *why +
+                  "); delete it");
+  } else {
+    SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  }
+  return nullptr;
 }
 
 void CreateSession(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -46,17 +53,26 @@ void CreateSession(Services& s, const httplib::Request& req, httplib::Response& 
 }
 
 void ListSessions(Services& s, const httplib::Request&, httplib::Response& res) {
-  const auto sessions = s.sessions.All();  // alive while their summaries are written
-  std::vector<api::SessionSummary> all;
-  for (const auto& session : sessions) all.push_back(Summary(*session));
-  SendJson(res, 200, api::SessionListBody(all));
+  std::vector<std::shared_ptr<Session>> alive;  // while their summaries are written
+  SendJson(res, 200, api::SessionListBody(s.sessions.Summaries(&alive)));
 }
 
 void GetSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (s.sessions.Damaged(req.matches[1])) {
+    std::vector<std::shared_ptr<Session>> alive;
+    for (const auto& summary : s.sessions.Summaries(&alive)) {
+      if (summary.id == req.matches[1]) return SendJson(res, 200, api::SessionBody(summary));
+    }
+  }
   if (auto session = SessionOr404(s, req, res)) SendJson(res, 200, api::SessionBody(Summary(*session)));
 }
 
 void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (s.sessions.Damaged(req.matches[1])) {
+    if (Status st = s.sessions.DeleteDamaged(req.matches[1]); !st.ok()) return SendError(res, st.error());
+    res.status = 204;
+    return;
+  }
   auto session = SessionOr404(s, req, res);
   if (!session) return;
   if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is stepping; cancel its job first");

@@ -36,6 +36,8 @@ Status SessionRegistry::RestoreAll(std::vector<std::string>& problems) {
     auto session = Rebuild(ss);
     if (!session.ok()) {
       problems.push_back(ss.id + ": " + session.error().message());
+      std::lock_guard<std::mutex> lock(mu_);
+      damaged_[ss.id] = {ss.created, session.error().message()};
       continue;
     }
     std::lock_guard<std::mutex> lock(mu_);
@@ -95,7 +97,40 @@ std::vector<std::shared_ptr<Session>> SessionRegistry::All() const {
 
 size_t SessionRegistry::size() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return sessions_.size();
+  return sessions_.size() + damaged_.size();
+}
+
+std::vector<api::SessionSummary> SessionRegistry::Summaries(std::vector<std::shared_ptr<Session>>* alive) const {
+  *alive = All();
+  std::map<std::string, api::SessionSummary, IdOrder> all;
+  for (const auto& s : *alive) all[s->id()] = Summary(*s);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [id, d] : damaged_) {
+      api::SessionSummary summary;
+      summary.id = id;
+      summary.created = d.first;
+      summary.damaged = d.second;
+      all[id] = summary;
+    }
+  }
+  std::vector<api::SessionSummary> out;
+  for (auto& [id, s] : all) out.push_back(std::move(s));
+  return out;
+}
+
+std::optional<std::string> SessionRegistry::Damaged(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = damaged_.find(id);
+  if (it == damaged_.end()) return std::nullopt;
+  return it->second.second;
+}
+
+Status SessionRegistry::DeleteDamaged(const std::string& id) {
+  RULELAB_RETURN_IF_ERROR(store_.DeleteSession(id));
+  std::lock_guard<std::mutex> lock(mu_);
+  damaged_.erase(id);
+  return Status::Ok();
 }
 
 api::SessionSummary Summary(const Session& s) {

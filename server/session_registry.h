@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,9 @@ class SessionRegistry {
   // `store` must outlive the registry.
   SessionRegistry(Store& store, const ServerLimits& limits, std::string data_dir);
 
-  // Rebuilds every stored session (Session::Restore). Sessions that cannot be rebuilt are left
-  // out, each with the reason in `problems`; fails only when the store cannot be read.
+  // Rebuilds every stored session (Session::Restore). Sessions that cannot be rebuilt are kept
+  // as damaged (listed, counted, deletable; Damaged()), each with the reason also in
+  // `problems`; fails only when the store cannot be read.
   Status RestoreAll(std::vector<std::string>& problems);
 
   // Creates and persists a session with the next id ("s<n>", from the store's counter, so never
@@ -50,7 +52,14 @@ class SessionRegistry {
   // the store and from here; on an error nothing changed.
   Status Delete(const std::shared_ptr<Session>& s);
   std::vector<std::shared_ptr<Session>> All() const;  // in number order (s1, s2, s10)
-  size_t size() const;
+  // Sessions, damaged ones included, in number order. The summaries point into the sessions
+  // put in `*alive`, which must outlive them.
+  std::vector<api::SessionSummary> Summaries(std::vector<std::shared_ptr<Session>>* alive) const;
+  // Why the stored session `id` could not be restored, or nullopt when it is not damaged.
+  std::optional<std::string> Damaged(const std::string& id) const;
+  // Deletes a damaged session from the store and from here.
+  Status DeleteDamaged(const std::string& id);
+  size_t size() const;  // damaged sessions included
 
  private:
   SessionEnvironment Environment() const;
@@ -62,6 +71,7 @@ class SessionRegistry {
   std::mutex create_mu_;   // one create at a time: the id is taken when its row is stored
   mutable std::mutex mu_;  // guards the one below
   std::map<std::string, std::shared_ptr<Session>, IdOrder> sessions_;
+  std::map<std::string, std::pair<double, std::string>, IdOrder> damaged_;  // created, why
 };
 
 // What GET /api/v1/sessions/{id} shows of a session. REQUIRES: `s` outlives the summary (it

@@ -363,6 +363,41 @@ class CompressionTest(HostileTest):
         self.assertEqual(headers.get("content-encoding"), "gzip")
 
 
+class DamagedTest(unittest.TestCase):
+    """Item 9: a session whose stored record is corrupt is listed as damaged and deletable."""
+
+    def test_a_corrupt_record_is_listed_counted_and_deletable(self):
+        import sqlite3
+        server = Server()
+        try:
+            good = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            bad = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
+            server.stop()
+            db = sqlite3.connect(server.db)
+            db.execute("UPDATE sessions SET config = '{\"world\": 17' WHERE id = ?", (bad,))
+            db.commit()
+            db.close()
+            server.restart()
+            _, body = server.json("GET", "/api/v1/sessions", expect=200)
+            CONTRACT.validate("GET", "/api/v1/sessions", 200, body)
+            listed = {s["id"]: s for s in body["sessions"]}
+            self.assertEqual(sorted(listed), [good, bad])
+            self.assertIn("damaged", listed[bad])
+            self.assertNotIn("damaged", listed[good])
+            self.assertEqual(server.json("GET", "/api/v1/health", expect=200)[1]["sessions"], 2)
+            _, one = server.json("GET", f"/api/v1/sessions/{bad}", expect=200)
+            self.assertIn("damaged", one)
+            _, err = server.json("GET", f"/api/v1/sessions/{bad}/state", expect=409)
+            self.assertEqual(err["error"]["code"], "damaged")
+            server.json("DELETE", f"/api/v1/sessions/{bad}", expect=204)
+            self.assertEqual(server.request("GET", f"/api/v1/sessions/{bad}")[0], 404)
+            server.stop()
+            server.restart()
+            self.assertEqual([s["id"] for s in server.json("GET", "/api/v1/sessions", expect=200)[1]["sessions"]], [good])
+        finally:
+            server.stop()
+
+
 class DiskFullTest(unittest.TestCase):
     """Item 2: with the database's disk full every write path answers 507 and changes nothing;
     nothing acknowledged is lost; once there is room again the server works on without a
