@@ -96,6 +96,11 @@ void App::ConfigureHttp() {
     if (req.get_header_value("Authorization") == "Bearer " + options_.token) {
       return httplib::Server::HandlerResponse::Unhandled;
     }
+    // A browser's EventSource cannot send headers: event streams take the token in the query.
+    const bool stream = req.path.size() > 7 && req.path.compare(req.path.size() - 7, 7, "/events") == 0;
+    if (read && stream && req.get_param_value("access_token") == options_.token) {
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
     res.set_header("WWW-Authenticate", "Bearer realm=\"rulelab\"");
     SendError(res, 401, "unauthorized", "this server needs 'Authorization: Bearer <token>'");
     metrics_.Request("auth", req.method, 401, 0);

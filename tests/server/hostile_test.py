@@ -331,6 +331,11 @@ class TokenTest(unittest.TestCase):
                 self.assertTrue(headers.get("www-authenticate", "").startswith("Bearer"), path)
             server.json("GET", "/api/v1/health", expect=200)
             server.json("GET", f"/api/v1/sessions/{sid}", expect=200, headers={"Authorization": "Bearer s3cret"})
+            s = open_stream(server.port, f"/api/v1/sessions/{sid}/events?access_token=s3cret")
+            self.assertIn(b"event: hello", read_some(s, b"event: hello"))
+            s.close()
+            self.assertEqual(server.request("GET", f"/api/v1/sessions/{sid}/events?access_token=nope")[0], 401)
+            self.assertEqual(server.request("GET", f"/api/v1/sessions/{sid}?access_token=s3cret")[0], 401)
         finally:
             server.stop()
 

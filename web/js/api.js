@@ -9,8 +9,23 @@ export class ApiError extends Error {
   }
 }
 
-async function request(method, path, body) {
-  const init = { method, headers: {} };
+// A server started with --token wants it on every request (reads too, unless --public-read).
+// The page asks for it once, at the first 401, and keeps it for the tab (sessionStorage).
+const TOKEN_KEY = 'rulelab.token';
+const token = () => sessionStorage.getItem(TOKEN_KEY) || '';
+function authHeaders() {
+  return token() ? { Authorization: `Bearer ${token()}` } : {};
+}
+// True when the user gave a (new) token to retry with.
+function askForToken() {
+  const given = window.prompt('This rulelab server needs its access token:', '');
+  if (!given) return false;
+  sessionStorage.setItem(TOKEN_KEY, given.trim());
+  return true;
+}
+
+async function request(method, path, body, retried = false) {
+  const init = { method, headers: authHeaders() };
   if (body !== undefined) {
     init.headers['Content-Type'] = 'application/json';
     init.body = JSON.stringify(body);
@@ -23,6 +38,7 @@ async function request(method, path, body) {
   } catch (e) {
     throw new ApiError(0, 'unreachable', 'The server cannot be reached.', null);
   }
+  if (res.status === 401 && !retried && askForToken()) return request(method, path, body, true);
   const type = res.headers.get('Content-Type') || '';
   if (!res.ok) {
     if (type.startsWith('application/json')) {
@@ -50,7 +66,9 @@ export const api = {
 // `handlers` maps event names to functions of the parsed data; onOpen runs on every
 // (re)connection, so the view can reload what it may have missed while the server was down.
 export function subscribe(path, handlers, onOpen) {
-  const source = new EventSource(path);
+  // EventSource sends no headers: the token goes in the query (the server takes it there for
+  // event streams only).
+  const source = new EventSource(token() ? `${path}?access_token=${encodeURIComponent(token())}` : path);
   const status = document.getElementById('connection');
   source.onopen = () => {
     if (status) status.textContent = '';
@@ -67,7 +85,8 @@ export function subscribe(path, handlers, onOpen) {
 
 // The session's world picture: a PNG plus the label anchors the server sends in a header.
 export async function snapshot(id, { width, height, camera }) {
-  const res = await fetch(`/api/v1/sessions/${id}/snapshot.png?width=${width}&height=${height}&camera=${camera}`);
+  const res = await fetch(`/api/v1/sessions/${id}/snapshot.png?width=${width}&height=${height}&camera=${camera}`,
+    { headers: authHeaders() });
   if (!res.ok) {
     let message = res.statusText;
     try { message = (await res.json()).error.message; } catch (_) { /* not JSON */ }
