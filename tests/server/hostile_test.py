@@ -18,24 +18,12 @@ SLIPPERY = {"world": {"kind": "rules", "name": "slippery"}, "seed": 7}
 
 
 def raw_exchange(port, data, timeout=5.0, read_until_close=True):
-    """Sends `data` on a fresh connection and returns everything read until the server closes
-    it (or `timeout` passes)."""
+    """Sends `data` on a fresh connection and returns what comes back: everything until the
+    server closes it (or `timeout` passes), or only the first chunk."""
     s = socket.create_connection(("127.0.0.1", port), timeout=timeout)
     try:
         s.sendall(data)
-        out = b""
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            try:
-                chunk = s.recv(65536)
-            except socket.timeout:
-                break
-            if not chunk:
-                break
-            out += chunk
-            if not read_until_close:
-                break
-        return out
+        return read_some(s, None, timeout, first_chunk_only=not read_until_close)
     finally:
         s.close()
 
@@ -63,11 +51,13 @@ def open_stream(port, path):
     return s
 
 
-def read_some(s, want, timeout=5.0):
+def read_some(s, want, timeout=5.0, first_chunk_only=False):
+    """Reads until `want` has arrived (None: until the server closes), `timeout` passes, or
+    after one chunk."""
     s.settimeout(timeout)
     out = b""
     deadline = time.time() + timeout
-    while want not in out and time.time() < deadline:
+    while (want is None or want not in out) and time.time() < deadline:
         try:
             chunk = s.recv(65536)
         except socket.timeout:
@@ -75,6 +65,8 @@ def read_some(s, want, timeout=5.0):
         if not chunk:
             break
         out += chunk
+        if first_chunk_only:
+            break
     return out
 
 
