@@ -7,7 +7,12 @@ add_executable(bench_learn bench_learn.cpp)
 target_link_libraries(bench_learn PRIVATE rulelab_engine benchmark::benchmark_main)
 target_compile_definitions(bench_learn PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# A plain program, not Google Benchmark: one long run, figures at checkpoints.
+# Plain programs, not Google Benchmark: learner quality per seed (issue 14); one long run,
+# figures at checkpoints.
+add_executable(learn_quality learn_quality.cpp)
+target_link_libraries(learn_quality PRIVATE rulelab_engine)
+target_compile_definitions(learn_quality PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(long_run long_run.cpp)
 target_link_libraries(long_run PRIVATE rulelab_engine)
 

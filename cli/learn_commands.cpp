@@ -40,7 +40,7 @@ api::Json StatisticsJson(const learn::LearnStatistics& s) {
 
 void AddLearnCommand(CLI::App& app) {
   struct Options {
-    std::string symbols, data, out;
+    std::string symbols, data, out, language = "extended";
     learn::LearnerParameters params;
     bool json = false;
   };
@@ -56,18 +56,30 @@ void AddLearnCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", p.seed, "seed of the search")->capture_default_str();
   cmd->add_option("--max-steps", p.search.max_steps, "cap on search steps")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--rule-language", opt->language,
+                  "rules the search may propose: extended (rulelab's) or prada (exactly libPRADA's, which it reads)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"extended", "prada"}));
   cmd->add_option("--out", opt->out, "write the rules to this file (libPRADA format)");
   cmd->add_flag("--json", opt->json, "print one JSON object");
   cmd->callback([opt]() {
     const Vocabulary v = LoadSymbols(opt->symbols);
     const prada::ExperienceFile data = LoadExperiences(v, opt->data);
+    opt->params.operators.language = *learn::ParseRuleLanguage(opt->language);
     learn::Learner learner(v, opt->params);
     OrExit(learner.Fit(data.experiences));
     const RuleSet rules = learner.rules();
-    if (!opt->out.empty()) WriteTextFile(opt->out, prada::WriteRules(v, rules));
+    if (!opt->out.empty()) {
+      WriteTextFile(opt->out, prada::WriteRules(v, rules));
+      // Rules of the extended language may be ones libPRADA cannot read: say which.
+      for (const prada::PradaReaderProblem& p : prada::PradaReaderProblems(v, rules)) {
+        std::fprintf(stderr, "warning: %s: libPRADA cannot read %s\n", opt->out.c_str(), p.message.c_str());
+      }
+    }
     const double seconds = learner.statistics().seconds;
     if (opt->json) {
       api::Json out = {{"score", api::Number(learner.score())},
+                       {"rule_language", opt->language},
                        {"seconds", seconds},
                        {"experiences", data.experiences.size()},
                        {"rules", api::ToJson(v, rules)},

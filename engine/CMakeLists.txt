@@ -19,8 +19,10 @@ add_library(rulelab_engine
   learn/rule_edit.cpp
   learn/evaluator.cpp
   learn/hypothesis.cpp
+  learn/rule_language.cpp
   learn/operators.cpp
   learn/search.cpp
+  learn/multistart.cpp
   learn/learner.cpp
   learn/reduction.cpp
   world/rules_world.cpp

@@ -245,6 +245,52 @@ std::string WriteRule(const Vocabulary& v, const Rule* r, double default_noise, 
 
 }  // namespace
 
+std::vector<PradaReaderProblem> PradaReaderProblems(const Vocabulary& v, const RuleSet& rules) {
+  // libPRADA's reader knows these variable letters only (variable__char2digit).
+  constexpr int kReadableVariables = 6;
+  constexpr ObjectId kLastObjectId = 99;
+  std::vector<PradaReaderProblem> out;
+  for (size_t k = 0; k < rules.rules.size(); ++k) {
+    const Rule& r = rules.rules[k];
+    const std::string name = "rule #" + std::to_string(k + 1) + " (" + ToString(v, r.action) + " : " +
+                             (r.context.empty() ? std::string("--") : ToString(v, r.context)) + ")";
+    std::vector<bool> variable_used(kMaxVariables, false);
+    std::vector<ObjectId> bad_objects;
+    auto visit = [&](const Literal& l) {
+      for (int i = 0; i < l.arity; ++i) {
+        const Term t = l.args[static_cast<size_t>(i)];
+        if (t.is_var()) {
+          variable_used[static_cast<size_t>(t.var())] = true;
+        } else if ((t.object() < kFirstObjectId || t.object() > kLastObjectId) &&
+                   std::find(bad_objects.begin(), bad_objects.end(), t.object()) == bad_objects.end()) {
+          bad_objects.push_back(t.object());
+        }
+      }
+    };
+    visit(r.action);
+    for (const Literal& l : r.context) visit(l);
+    for (const Outcome& o : r.outcomes) {
+      for (const Literal& l : o.changes) visit(l);
+    }
+    std::string unreadable;
+    for (int var = kReadableVariables; var < kMaxVariables; ++var) {
+      if (variable_used[static_cast<size_t>(var)]) unreadable += (unreadable.empty() ? "" : " ") + VariableName(var);
+    }
+    if (!unreadable.empty()) {
+      out.push_back({k + 1, name + ": variable " + unreadable + " (libPRADA reads only X Y Z V W U)"});
+    }
+    for (ObjectId o : bad_objects) {
+      out.push_back({k + 1, name + ": object " + std::to_string(o) +
+                                " (libPRADA reads objects 10 to 99; below 10 an id is a variable)"});
+    }
+    for (int var : r.NegatedOnlyReferences()) {
+      out.push_back({k + 1, name + ": deictic reference " + VariableName(var) +
+                                " occurs only in negated literals (libPRADA refuses negated free deictic references)"});
+    }
+  }
+  return out;
+}
+
 std::string WriteRules(const Vocabulary& v, const RuleSet& rules) {
   const size_t n = rules.rules.size() + 1;
   std::string out = "#rules = " + std::to_string(n) + "\n";

@@ -27,6 +27,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "engine/core/result.h"
 #include "engine/logic/rule.h"
@@ -39,5 +40,20 @@ Result<RuleSet> ReadRules(const Vocabulary& v, const std::string& path);
 // libPRADA's layout, default rule first; probabilities written in shortest round-trip form.
 // ParseRules(WriteRules(r)) == r for a canonical rule set (see Canonicalize in rule.h).
 std::string WriteRules(const Vocabulary& v, const RuleSet& rules);
+
+// A rule that libPRADA's reader would refuse, and why. libPRADA itself cannot run here; these
+// are the constraints of its reader (RuleSet::read, Rule::read, Literal::get and
+// Rule::sanityCheck in its rules.cpp and literals.cpp), checked on the rules as WriteRules
+// writes them:
+//  - variables are X Y Z V W U (rulelab names a seventh one A, which libPRADA cannot read);
+//  - objects are numbers 10..99 (below 10 it reads a variable; above 99 it halts);
+//  - no deictic reference occurs only in negated literals (sanityCheck halts on them).
+// WriteRules' own layout (default rule first, negated literals last, no duplicate literals,
+// probabilities summing to 1) meets the rest.
+struct PradaReaderProblem {
+  size_t rule = 0;  // 1-based, the "Rule #k" of WriteRules' numbering (0 is the default rule)
+  std::string message;
+};
+std::vector<PradaReaderProblem> PradaReaderProblems(const Vocabulary& v, const RuleSet& rules);
 
 }  // namespace rulelab::prada

@@ -74,21 +74,28 @@ EvaluationPtr RuleEvaluator::Evaluate(Rule rule, const Bitset* within) {
 }
 
 EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Literal& literal) {
+  return Specialize(parent, std::span<const Literal>(&literal, 1));
+}
+
+EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, std::span<const Literal> literals) {
   const Rule& base = parent.rule;
-  // Variables of the literal that the parent does not have.
+  // Variables of the literals that the parent does not have.
   int fresh = -1, num_fresh = 0;
+  bool function_literal = false;
   const std::array<bool, kMaxVariables> used = UsedVariables(base);
-  for (int i = 0; i < literal.arity; ++i) {
-    const Term t = literal.args[static_cast<size_t>(i)];
-    if (t.is_var() && !used[static_cast<size_t>(t.var())] && t.var() != fresh) {
-      fresh = t.var();
-      ++num_fresh;
+  for (const Literal& literal : literals) {
+    function_literal = function_literal || literal.is_function_literal();
+    for (int i = 0; i < literal.arity; ++i) {
+      const Term t = literal.args[static_cast<size_t>(i)];
+      if (t.is_var() && !used[static_cast<size_t>(t.var())] && t.var() != fresh) {
+        fresh = t.var();
+        ++num_fresh;
+      }
     }
   }
   Rule rule = base;
-  rule.context.push_back(literal);
-  if (parent.ambiguous > 0 || num_fresh > 1 || parent.scanned != data_.size() ||
-      (literal.is_function_literal() && fresh >= 0)) {
+  rule.context.insert(rule.context.end(), literals.begin(), literals.end());
+  if (parent.ambiguous > 0 || num_fresh > 1 || parent.scanned != data_.size() || (function_literal && fresh >= 0)) {
     return Evaluate(std::move(rule), &parent.matched);
   }
   std::array<int, kMaxVariables> renamed;
@@ -107,17 +114,25 @@ EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Lite
   ev->coverage.Resize(n);
   ev->matched = parent.matched;
   ev->matched.Resize(n);
-  const bool predicate = !literal.is_function_literal();
-  const bool want = literal.relation == Relation::kTrue;
   int idx[kMaxArity];
+  // Whether every added literal holds under `b`.
+  auto all_hold = [&](const PreparedExperience& e, const Binding& b) {
+    for (const Literal& literal : literals) {
+      const bool holds = literal.is_function_literal()
+                             ? ComparisonHolds(e.pre, literal, b)
+                             : (ResolveArgs(e.pre, literal, b, idx) && e.pre.Holds(literal.symbol, idx)) ==
+                                   (literal.relation == Relation::kTrue);
+      if (!holds) return false;
+    }
+    return true;
+  };
   for (const CoveredExperience& c : parent.covered) {
     const PreparedExperience& e = data_.at(c.index);
     ++profile_->coverage_tests;
     Binding b = c.binding;
     bool keep = false;
     if (fresh < 0) {
-      keep = predicate ? (ResolveArgs(e.pre, literal, b, idx) && e.pre.Holds(literal.symbol, idx)) == want
-                       : ComparisonHolds(e.pre, literal, b);
+      keep = all_hold(e, b);
     } else {
       // The new reference must have exactly one object (not an action argument).
       ContextMatcher::ActionObjects action_objects;
@@ -129,8 +144,7 @@ EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Lite
       for (int o = 0; o < e.pre.num_objects() && found < 2; ++o) {
         if (action_objects.Contains(o)) continue;
         b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(o);
-        const bool holds = ResolveArgs(e.pre, literal, b, idx) && e.pre.Holds(literal.symbol, idx);
-        if (holds == want) {
+        if (all_hold(e, b)) {
           ++found;
           found_object = o;
         }
@@ -141,7 +155,7 @@ EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, const Lite
       b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(found_object);
     }
     if (!keep) {
-      if (fresh < 0 && predicate) ev->matched.Reset(c.index);
+      if (fresh < 0 && !function_literal) ev->matched.Reset(c.index);
       continue;
     }
     // Translate the binding to the normalised variable numbering.

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -65,6 +66,9 @@ class RuleEvaluator {
   // derived from the parent's covered experiences (a literal can only filter bindings, and a
   // new reference must be unique given them) instead of rescanning the data.
   EvaluationPtr Specialize(const RuleEvaluation& parent, const Literal& literal);
+  // The same with several literals added at once; the same fast path applies when together
+  // they introduce at most one new variable.
+  EvaluationPtr Specialize(const RuleEvaluation& parent, std::span<const Literal> literals);
 
   // Brings an evaluation up to date with the dataset (new experiences, changed weights).
   EvaluationPtr Refresh(const EvaluationPtr& e);

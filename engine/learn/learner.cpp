@@ -42,6 +42,7 @@ Learner::Learner(const Vocabulary& vocabulary, LearnerParameters parameters)
       rng_(parameters_.seed),
       data_(std::make_unique<Dataset>(vocabulary)),
       evaluator_(std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_)),
+      multistart_(std::make_unique<MultiStartSearch>(*data_, OutcomeParametersOf(parameters_), parameters_.multistart)),
       index_(parameters_.reduction) {}
 
 Learner::~Learner() = default;
@@ -60,6 +61,11 @@ void Learner::EndStatistics(Clock::time_point t0) {
 Hypothesis Learner::SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus) {
   SearchContext ctx{*data_, *evaluator_, parameters_.score, parameters_.operators, focus};
   return search_.Run(ctx, std::move(start), parameters_.search, rng_, &statistics_.search);
+}
+
+Hypothesis Learner::SearchFromScratch() {
+  SearchContext ctx{*data_, *evaluator_, parameters_.score, parameters_.operators, nullptr};
+  return multistart_->Run(ctx, search_, parameters_.search, rng_, parameters_.seed, &statistics_.search, &profile_);
 }
 
 Status Learner::Fit(const std::vector<Experience>& experiences) {
@@ -83,6 +89,7 @@ Status Learner::Fit(const std::vector<Experience>& experiences) {
     stored.push_back(std::move(e));
   }
   hypothesis_ = Hypothesis();
+  multistart_.reset();
   evaluator_.reset();
   data_ = std::move(data);
   index_ = std::move(index);
@@ -92,11 +99,13 @@ Status Learner::Fit(const std::vector<Experience>& experiences) {
   searches_ = 0;
   last_restart_size_ = data_->size();
   evaluator_ = std::make_unique<RuleEvaluator>(*data_, OutcomeParametersOf(parameters_), &profile_);
+  multistart_ = std::make_unique<MultiStartSearch>(*data_, OutcomeParametersOf(parameters_), parameters_.multistart);
   BeginStatistics();
   rng_.Seed(parameters_.seed);
-  hypothesis_ = SearchFrom(Hypothesis(), nullptr);
+  hypothesis_ = SearchFromScratch();
   statistics_.searched_from_scratch = true;
   evaluator_->Trim(parameters_.max_cached_rules);
+  multistart_->Trim(parameters_.max_cached_rules);
   EndStatistics(t0);
   return Status::Ok();
 }
@@ -137,6 +146,7 @@ Status Learner::Update(const Experience& experience) {
   BeginStatistics();
   Relearn(stored);
   evaluator_->Trim(parameters_.max_cached_rules);
+  multistart_->Trim(parameters_.max_cached_rules);
   EndStatistics(t0);
   return Status::Ok();
 }
@@ -147,7 +157,7 @@ void Learner::Relearn(const Stored& stored) {
     // duplicate left the data as it was, the rules stay as they are.
     if (!stored.data_changed && updates_ > 1) return;
     rng_.Seed(parameters_.seed);
-    hypothesis_ = SearchFrom(Hypothesis(), nullptr);
+    hypothesis_ = SearchFromScratch();
     statistics_.searched_from_scratch = true;
     return;
   }
@@ -175,7 +185,7 @@ void Learner::Relearn(const Stored& stored) {
   const IncrementalParameters& inc = parameters_.incremental;
   if (inc.restart_on_doubling && seen_ >= inc.min_restart_size && seen_ >= 2 * std::max<size_t>(last_restart_size_, 1)) {
     last_restart_size_ = seen_;
-    Hypothesis fresh = SearchFrom(Hypothesis(), nullptr);
+    Hypothesis fresh = SearchFromScratch();
     statistics_.searched_from_scratch = true;
     if (fresh.Score(*data_, parameters_.score) > hypothesis_.Score(*data_, parameters_.score)) {
       hypothesis_ = std::move(fresh);

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "engine/core/rng.h"
+#include "engine/learn/multistart.h"
 #include "engine/learn/reduction.h"
 #include "engine/learn/search.h"
 
@@ -51,7 +52,8 @@ struct LearnerParameters {
   bool weighted = true;              // keep duplicate counts as weights
   ScoreParameters score;             // α 0.5, p_min 1e-10, p_min_default 1e-11
   SearchParameters search;           // step cap 10000 operator applications
-  OperatorParameters operators;
+  OperatorParameters operators;      // rule language: operators.language
+  MultiStartParameters multistart;   // every search from scratch: the best of this many starts
   IncrementalParameters incremental;
   double fit_tolerance = 1e-10;      // KKT tolerance of the probability fit (fit.h)
   double min_noise = 1e-6;           // floor of a learned rule's noise probability
@@ -129,6 +131,7 @@ class Learner {
   void BeginStatistics();
   void EndStatistics(Clock::time_point t0);
   Hypothesis SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus);
+  Hypothesis SearchFromScratch();
   void Relearn(const Stored& stored);
 
   const Vocabulary* vocabulary_;
@@ -136,6 +139,7 @@ class Learner {
   Rng rng_;
   std::unique_ptr<Dataset> data_;
   std::unique_ptr<RuleEvaluator> evaluator_;
+  std::unique_ptr<MultiStartSearch> multistart_;
   ExperienceIndex index_;
   std::vector<Experience> stored_;
   RuleSearch search_;

@@ -138,7 +138,9 @@ class ExplainExperiences : public SearchOperator {
       improved = false;
       for (size_t j = ev->rule.context.size(); j-- > 0;) {
         if (j >= ev->rule.context.size()) continue;
-        EvaluationPtr cand = ctx.evaluator.Evaluate(WithoutLiteral(ev->rule, j));
+        Rule shorter = WithoutLiteral(ev->rule, j);
+        if (!ctx.Admits(shorter)) continue;
+        EvaluationPtr cand = ctx.evaluator.Evaluate(std::move(shorter));
         if (!cand || !cand->coverage.Test(keep)) continue;
         const double s = h.Integrate({cand}).Score(ctx.data, ctx.score);
         if (s > score + kImprovement) {
@@ -161,7 +163,9 @@ class DropContextLiterals : public SearchOperator {
     for (const EvaluationPtr& r : h.rules()) {
       if (!ctx.InFocus(*r)) continue;
       for (size_t j = 0; j < r->rule.context.size(); ++j) {
-        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithoutLiteral(r->rule, j))) out.push_back({{ev}, -1});
+        Rule shorter = WithoutLiteral(r->rule, j);
+        if (!ctx.Admits(shorter)) continue;
+        if (EvaluationPtr ev = ctx.evaluator.Evaluate(std::move(shorter))) out.push_back({{ev}, -1});
       }
     }
   }
@@ -174,7 +178,9 @@ class DropReferences : public SearchOperator {
     for (const EvaluationPtr& r : h.rules()) {
       if (!ctx.InFocus(*r)) continue;
       for (int var : r->rule.DeicticReferences()) {
-        if (EvaluationPtr ev = ctx.evaluator.Evaluate(WithoutVariable(r->rule, var))) out.push_back({{ev}, -1});
+        Rule smaller = WithoutVariable(r->rule, var);
+        if (!ctx.Admits(smaller)) continue;
+        if (EvaluationPtr ev = ctx.evaluator.Evaluate(std::move(smaller))) out.push_back({{ev}, -1});
       }
     }
   }
@@ -246,7 +252,9 @@ class AddReferences : public SearchOperator {
     for (const EvaluationPtr& r : h.rules()) {
       if (!ctx.InFocus(*r)) continue;
       const int fresh = FreshVariable(r->rule);
-      if (fresh < 0) continue;
+      if (fresh < 0 || fresh >= MaxVariables(ctx.parameters.language)) continue;
+      // libPRADA describes a new reference by a positive literal only (its AddReferences).
+      const bool negations = ctx.parameters.language == RuleLanguage::kExtended;
       std::vector<int> vars = RuleVariables(r->rule);
       vars.push_back(fresh);
       for (SymbolId s : StateSymbols(v, false)) {
@@ -256,6 +264,7 @@ class AddReferences : public SearchOperator {
           // A reference may also be described by a negated literal: "the one object that is
           // not upright" (libPRADA forbids these; under unique binding they are well defined).
           for (bool positive : {true, false}) {
+            if (!positive && !negations) continue;
             const Literal l = PredicateLiteral(s, tuple, positive);
             if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, l)) {
               out.push_back({{ev}, -1});
@@ -264,6 +273,95 @@ class AddReferences : public SearchOperator {
         });
       }
     }
+  }
+};
+
+// A new reference that one positive literal cannot single out ("a block", of which there are
+// many) may be singled out by a second literal ("the block that is not upright"). Pasula's
+// AddReferences adds one literal, and a greedy search never takes the first step alone, since
+// a rule whose reference is ambiguous everywhere covers nothing. This operator adds both at
+// once: a positive literal that introduces the reference, and one more literal over it (either
+// sign) that leaves exactly one object in some experience where the first literal alone left
+// several. Under the prada language this reaches references libPRADA's language can state but
+// its search cannot find (issue 14).
+class AddNarrowedReferences : public SearchOperator {
+ public:
+  const char* name() const override { return "AddNarrowedReferences"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    const Vocabulary& v = ctx.data.vocabulary();
+    for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
+      const int fresh = FreshVariable(r->rule);
+      if (fresh < 0 || fresh >= MaxVariables(ctx.parameters.language)) continue;
+      std::vector<int> vars = RuleVariables(r->rule);
+      vars.push_back(fresh);
+      std::vector<Literal> over_fresh;  // positive literals over the fresh variable
+      for (SymbolId s : StateSymbols(v, false)) {
+        if (v.at(s).arity == 0) continue;
+        ForEachVariableTuple(vars, v.at(s).arity, [&](const std::vector<int>& tuple) {
+          if (std::find(tuple.begin(), tuple.end(), fresh) != tuple.end()) over_fresh.push_back(PredicateLiteral(s, tuple, true));
+        });
+      }
+      std::set<std::pair<Literal, Literal>> proposed;
+      for (const Literal& first : over_fresh) {
+        // Per covered experience where `first` leaves two or more objects: those objects.
+        const std::vector<std::vector<int>> ambiguous = Candidates(ctx, *r, first, fresh);
+        if (ambiguous.empty()) continue;
+        for (const Literal& pos : over_fresh) {
+          for (const Literal& second : {pos, Negated(pos)}) {
+            if (second == first || !SinglesOut(ctx, *r, ambiguous, second, fresh)) continue;
+            const auto key = CanonicalLess(first, second) ? std::pair{first, second} : std::pair{second, first};
+            if (!proposed.insert(key).second) continue;
+            const Literal pair[] = {first, second};
+            if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, pair)) out.push_back({{ev}, -1});
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  // For each covered experience where `l` holds for two or more objects as `fresh` (never an
+  // action argument), those objects, tagged by the position in r.covered (first element).
+  static std::vector<std::vector<int>> Candidates(const SearchContext& ctx, const RuleEvaluation& r, const Literal& l,
+                                                  int fresh) {
+    std::vector<std::vector<int>> out;
+    for (size_t k = 0; k < r.covered.size(); ++k) {
+      const PreparedExperience& e = ctx.data.at(r.covered[k].index);
+      Binding b = r.covered[k].binding;
+      std::vector<int> objects = {static_cast<int>(k)};
+      for (int o = 0; o < e.pre.num_objects(); ++o) {
+        if (IsActionObject(e, o)) continue;
+        b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(o);
+        if (LiteralHolds(e, l, b)) objects.push_back(o);
+      }
+      if (objects.size() >= 3) out.push_back(std::move(objects));
+    }
+    return out;
+  }
+
+  // Whether `l` holds for exactly one of the objects in one of the ambiguous experiences.
+  static bool SinglesOut(const SearchContext& ctx, const RuleEvaluation& r, const std::vector<std::vector<int>>& ambiguous,
+                         const Literal& l, int fresh) {
+    for (const std::vector<int>& objects : ambiguous) {
+      const CoveredExperience& c = r.covered[static_cast<size_t>(objects[0])];
+      const PreparedExperience& e = ctx.data.at(c.index);
+      Binding b = c.binding;
+      int holds = 0;
+      for (size_t i = 1; i < objects.size() && holds < 2; ++i) {
+        b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(objects[i]);
+        holds += LiteralHolds(e, l, b);
+      }
+      if (holds == 1) return true;
+    }
+    return false;
+  }
+
+  static bool IsActionObject(const PreparedExperience& e, int local) {
+    for (int i = 0; i < e.action.arity; ++i) {
+      if (e.pre.IndexOf(e.action.args[static_cast<size_t>(i)]) == local) return true;
+    }
+    return false;
   }
 };
 
@@ -473,7 +571,7 @@ Rule MostSpecificRule(const Dataset& data, size_t index, const OperatorParameter
   for (const auto& vc : e.change.values) note(vc.atom);
   if (static_cast<int>(changed.size()) > p.max_explain_references) changed.clear();
   for (int local : changed) {
-    if (static_cast<int>(local_of_var.size()) >= kMaxVariables) break;
+    if (static_cast<int>(local_of_var.size()) >= MaxVariables(p.language)) break;
     var_of[static_cast<size_t>(local)] = static_cast<int>(local_of_var.size());
     local_of_var.push_back(local);
   }
@@ -482,7 +580,8 @@ Rule MostSpecificRule(const Dataset& data, size_t index, const OperatorParameter
     std::vector<int> vars(local_of_var.size());
     for (size_t v = 0; v < vars.size(); ++v) vars[v] = static_cast<int>(v);
     rule.context = ContextOver(pre, local_of_var, vars, p.explain_negations);
-    if (ContextMatcher(rule).Covers(pre, e.action, nullptr) || local_of_var.size() == num_action_vars) break;
+    if (local_of_var.size() == num_action_vars) break;
+    if (InLanguage(rule, p.language) && ContextMatcher(rule).Covers(pre, e.action, nullptr)) break;
     local_of_var.pop_back();
   }
   Canonicalize(rule);
@@ -498,6 +597,7 @@ std::vector<std::unique_ptr<SearchOperator>> MakeAllOperators() {
   ops.push_back(std::make_unique<SplitOnLiterals>());
   ops.push_back(std::make_unique<AddLiterals>());
   ops.push_back(std::make_unique<AddReferences>());
+  ops.push_back(std::make_unique<AddNarrowedReferences>());
   ops.push_back(std::make_unique<GeneralizeEquality>());
   ops.push_back(std::make_unique<SplitOnEqualities>());
   ops.push_back(std::make_unique<SplitOnInequalities>());

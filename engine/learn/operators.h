@@ -29,6 +29,7 @@
 
 #include "engine/core/rng.h"
 #include "engine/learn/hypothesis.h"
+#include "engine/learn/rule_language.h"
 
 namespace rulelab::learn {
 
@@ -40,6 +41,8 @@ struct OperatorParameters {
   bool explain_negations = false;
   // ExplainExperiences trims its rule literal by literal (Pasula's step 4).
   bool explain_trim = true;
+  // Which rules the operators may propose (rule_language.h).
+  RuleLanguage language = RuleLanguage::kExtended;
 };
 
 struct SearchContext {
@@ -53,6 +56,8 @@ struct SearchContext {
 
   bool InFocus(const RuleEvaluation& r) const;
   bool InFocus(uint32_t experience) const;
+  // Whether a candidate rule is in the search's rule language.
+  bool Admits(const Rule& rule) const { return InLanguage(rule, parameters.language); }
 };
 
 struct Candidate {
@@ -75,7 +80,8 @@ std::vector<std::unique_ptr<SearchOperator>> MakeAllOperators();
 std::unique_ptr<SearchOperator> MakeOperator(const std::string& name);
 
 // ExplainExperiences' first rule for experience `index`: Pasula's steps 1 and 2 (exposed for
-// tests). Changed objects whose description is not unique are not made references.
+// tests). Changed objects whose description is not unique, or would take the rule out of the
+// rule language, are not made references.
 Rule MostSpecificRule(const Dataset& data, size_t index, const OperatorParameters& p);
 
 }  // namespace rulelab::learn

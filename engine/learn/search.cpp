@@ -18,12 +18,17 @@ double DefaultOperatorWeight(const std::string& name) {
   return 1;
 }
 
+int DefaultOperatorTier(const std::string& name) { return name == "AddNarrowedReferences" ? 2 : 1; }
+
 RuleSearch::RuleSearch() : operators_(MakeAllOperators()) {
-  for (const auto& op : operators_) weights_.push_back(DefaultOperatorWeight(op->name()));
+  for (const auto& op : operators_) {
+    weights_.push_back(DefaultOperatorWeight(op->name()));
+    tiers_.push_back(DefaultOperatorTier(op->name()));
+  }
 }
 
 RuleSearch::RuleSearch(std::vector<std::unique_ptr<SearchOperator>> operators, std::vector<double> weights)
-    : operators_(std::move(operators)), weights_(std::move(weights)) {}
+    : operators_(std::move(operators)), weights_(std::move(weights)), tiers_(operators_.size(), 1) {}
 
 SearchStatistics RuleSearch::MakeStatistics() const {
   SearchStatistics s;
@@ -47,16 +52,19 @@ Hypothesis RuleSearch::Run(SearchContext& ctx, Hypothesis h, const SearchParamet
   std::deque<size_t> recent;  // operators of the last accepted steps
   std::vector<Candidate> candidates;
   for (int step = 0; step < p.max_steps; ++step) {
-    // Choose among the operators that have not failed since the last improvement.
+    // Choose among the operators of the lowest tier that have not failed since the last
+    // improvement.
     std::vector<double> w(operators_.size(), 0.0);
     double total = 0;
-    for (size_t i = 0; i < operators_.size(); ++i) {
-      if (!applicable[i] || weights_[i] <= 0) continue;
-      w[i] = weights_[i];
-      for (size_t r : recent) {
-        if (r == i) w[i] += p.success_bonus;
+    for (int tier = 1; tier <= 2 && total <= 0; ++tier) {
+      for (size_t i = 0; i < operators_.size(); ++i) {
+        if (tiers_[i] != tier || !applicable[i] || weights_[i] <= 0) continue;
+        w[i] = weights_[i];
+        for (size_t r : recent) {
+          if (r == i) w[i] += p.success_bonus;
+        }
+        total += w[i];
       }
-      total += w[i];
     }
     if (total <= 0) break;
     double u = rng.Uniform() * total;

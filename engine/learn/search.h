@@ -7,6 +7,11 @@
 // since the last improvement. So the search stops exactly when no operator can improve the
 // rule set: a local optimum with respect to every operator (libPRADA's loop could stop early,
 // its bonus never applies before 20 successes, and it keeps sampling failed operators).
+//
+// Operators come in two tiers (a variable-neighbourhood descent): the second tier's wider and
+// dearer neighbourhoods (AddNarrowedReferences) are tried only at a local optimum of the
+// first tier, and any improvement returns the search to the first tier. So a search ends
+// where the first-tier search would have ended, or higher.
 #pragma once
 
 #include <memory>
@@ -40,14 +45,18 @@ struct SearchStatistics {
   bool hit_step_cap = false;
   double initial_score = 0;
   double final_score = 0;
+  int starts = 1;      // searches run (multistart.h)
+  int best_start = 0;  // the one whose result was kept
 };
 
-// The default prior weight of each operator.
+// The default prior weight of each operator, and its tier (1 or 2).
 double DefaultOperatorWeight(const std::string& name);
+int DefaultOperatorTier(const std::string& name);
 
 class RuleSearch {
  public:
-  RuleSearch();  // every operator, default weights
+  RuleSearch();  // every operator, default weights and tiers
+  // Operators with their weights, all in the first tier.
   RuleSearch(std::vector<std::unique_ptr<SearchOperator>> operators, std::vector<double> weights);
 
   // Searches from `start`; returns the best hypothesis found. Statistics accumulate into
@@ -60,6 +69,7 @@ class RuleSearch {
  private:
   std::vector<std::unique_ptr<SearchOperator>> operators_;
   std::vector<double> weights_;
+  std::vector<int> tiers_;
 };
 
 }  // namespace rulelab::learn

@@ -46,6 +46,20 @@ std::vector<int> Rule::DeicticReferences() const {
   return refs;
 }
 
+std::vector<int> Rule::NegatedOnlyReferences() const {
+  std::vector<int> refs = DeicticReferences();
+  std::erase_if(refs, [&](int var) {
+    for (const auto& l : context) {
+      if (l.relation == Relation::kFalse) continue;
+      for (int i = 0; i < l.arity; ++i) {
+        if (l.args[static_cast<size_t>(i)] == Term::Var(var)) return true;
+      }
+    }
+    return false;
+  });
+  return refs;
+}
+
 int Rule::Penalty() const {
   size_t n = context.size();
   for (const auto& o : outcomes) n += o.changes.size();

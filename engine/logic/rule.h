@@ -80,6 +80,10 @@ struct Rule {
   int NumVariables() const;
   // Variables of the context that are not arguments of the action: the deictic references.
   std::vector<int> DeicticReferences() const;
+  // Deictic references that occur only in negated predicate literals ("the one object that
+  // is not upright"): no positive predicate literal and no function comparison names them.
+  // libPRADA's rules refuse these ("negated free deictic references", its Rule::sanityCheck).
+  std::vector<int> NegatedOnlyReferences() const;
   // PEN(r) of Pasula et al. 2007: literals in the context plus literals in all outcomes.
   int Penalty() const;
   bool operator==(const Rule&) const = default;
