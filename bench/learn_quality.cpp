@@ -2,7 +2,7 @@
 // time a learn takes, for a rule language and a search configuration. Prints one line per
 // (data, p_min, seed) and a summary per (data, p_min): median, best and worst score, median time.
 //   build/bench/learn_quality --language prada --data desktop --seeds 1-10 [--repeat 5]
-//   [--set starts=4 --set threads=2 --set polish=0 ...]   (see Apply below)
+//   [--set starts=4 --set threads=2 --set max_tier=1 ...]   (bench/learner_options.h)
 // Times are the median of --repeat learns of the same seed (the result is the same each time).
 #include <time.h>
 
@@ -17,6 +17,7 @@
 #include "engine/formats/prada_experiences.h"
 #include "engine/formats/prada_rules.h"
 #include "engine/formats/prada_symbols.h"
+#include "bench/learner_options.h"
 #include "engine/learn/learner.h"
 
 namespace rulelab {
@@ -49,23 +50,6 @@ double Median(std::vector<double> v) {
   return n == 0 ? 0 : n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
-// --set key=value: one learner parameter.
-bool Apply(learn::LearnerParameters& p, const std::string& kv) {
-  const size_t eq = kv.find('=');
-  if (eq == std::string::npos) return false;
-  const std::string k = kv.substr(0, eq);
-  const double x = std::atof(kv.c_str() + eq + 1);
-  if (k == "explain_negations") p.operators.explain_negations = x != 0;
-  else if (k == "explain_trim") p.operators.explain_trim = x != 0;
-  else if (k == "max_explain_references") p.operators.max_explain_references = static_cast<int>(x);
-  else if (k == "min_noise") p.min_noise = x;
-  else if (k == "max_steps") p.search.max_steps = static_cast<int>(x);
-  else if (k == "starts") p.multistart.starts = static_cast<int>(x);
-  else if (k == "threads") p.multistart.threads = static_cast<int>(x);
-  else return false;
-  return true;
-}
-
 }  // namespace
 }  // namespace rulelab
 
@@ -86,7 +70,7 @@ int main(int argc, char** argv) {
       if (std::sscanf(next, "%d-%d", &first_seed, &last_seed) == 1) last_seed = first_seed;
       ++i;
     } else if (a == "--set") {
-      if (!Apply(base, next)) {
+      if (!bench::ApplyLearnerOption(base, next)) {
         std::fprintf(stderr, "unknown --set %s\n", next);
         return 2;
       }

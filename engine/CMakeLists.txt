@@ -25,7 +25,9 @@ add_library(rulelab_engine
   learn/multistart.cpp
   learn/learner.cpp
   learn/reduction.cpp
+  learn/metrics.cpp
   world/rules_world.cpp
+  world/held_out.cpp
   experiment/experiment.cpp
 )
 target_include_directories(rulelab_engine PUBLIC ${PROJECT_SOURCE_DIR})

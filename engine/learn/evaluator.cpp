@@ -33,7 +33,7 @@ void RuleEvaluator::Scan(RuleEvaluation& ev, size_t from, const Bitset* within) 
 
 void RuleEvaluator::FitOutcomes(RuleEvaluation& ev) {
   const auto t0 = Clock::now();
-  OutcomeModel model = LearnOutcomes(ev.rule, data_, ev.covered, parameters_);
+  OutcomeModel model = LearnOutcomes(ev.rule, data_, ev.covered, parameters_, &fits_);
   ev.rule.outcomes = std::move(model.outcomes);
   ev.rule.noise_probability = model.noise;
   ev.penalty = ev.rule.Penalty();
@@ -93,7 +93,10 @@ EvaluationPtr RuleEvaluator::Specialize(const RuleEvaluation& parent, std::span<
       }
     }
   }
-  Rule rule = base;
+  Rule rule;  // the action and context: Normalize would drop the outcomes
+  rule.action = base.action;
+  rule.context.reserve(base.context.size() + literals.size());
+  rule.context = base.context;
   rule.context.insert(rule.context.end(), literals.begin(), literals.end());
   if (parent.ambiguous > 0 || num_fresh > 1 || parent.scanned != data_.size() || (function_literal && fresh >= 0)) {
     return Evaluate(std::move(rule), &parent.matched);

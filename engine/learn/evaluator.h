@@ -88,6 +88,7 @@ class RuleEvaluator {
   const Dataset& data_;
   OutcomeParameters parameters_;
   PhaseProfile* profile_;
+  FitCache fits_;
   std::unordered_map<std::string, std::shared_ptr<RuleEvaluation>> cache_;
 };
 

@@ -183,7 +183,8 @@ void Learner::Relearn(const Stored& stored) {
     }
   }
   const IncrementalParameters& inc = parameters_.incremental;
-  if (inc.restart_on_doubling && seen_ >= inc.min_restart_size && seen_ >= 2 * std::max<size_t>(last_restart_size_, 1)) {
+  if (inc.restart_on_doubling && seen_ >= inc.min_restart_size &&
+      static_cast<double>(seen_) >= inc.restart_growth * static_cast<double>(std::max<size_t>(last_restart_size_, 1))) {
     last_restart_size_ = seen_;
     Hypothesis fresh = SearchFromScratch();
     statistics_.searched_from_scratch = true;

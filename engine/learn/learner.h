@@ -42,7 +42,8 @@ enum class LearningMode : uint8_t { kBatch, kIncremental };
 
 struct IncrementalParameters {
   int full_search_interval = 10;  // focused searches between searches of every rule
-  bool restart_on_doubling = true;  // also search from scratch when the experiences seen double
+  bool restart_on_doubling = true;  // also search from scratch when the experiences seen grow
+  double restart_growth = 2.0;      // ... by this factor (2: when they double)
   size_t min_restart_size = 16;     // ... from this many on
 };
 

@@ -65,10 +65,44 @@ void Accumulate(PhaseProfile& into, const PhaseProfile& p) {
 
 }  // namespace
 
+Hypothesis MultiStartSearch::Curriculum(Start& s, const SearchContext& context, const SearchParameters& p, Rng& rng) {
+  const size_t n = data_.size();
+  std::vector<size_t> sizes;  // ascending prefix sizes below n
+  for (size_t m = n / 2; m >= std::max<size_t>(parameters_.curriculum_first, 1); m /= 2) sizes.insert(sizes.begin(), m);
+  std::vector<Rule> rules;  // the rules found so far (actions and contexts)
+  for (size_t m : sizes) {
+    Dataset prefix(data_.vocabulary());
+    for (size_t i = 0; i < m; ++i) {
+      if (!prefix.Add(data_.at(i)).ok()) return Hypothesis();
+    }
+    RuleEvaluator evaluator(prefix, outcomes_, &s.profile);
+    std::vector<EvaluationPtr> start;
+    for (const Rule& r : rules) {
+      if (EvaluationPtr ev = evaluator.Evaluate(r)) start.push_back(ev);
+    }
+    SearchContext ctx{prefix, evaluator, context.score, context.parameters, nullptr};
+    // The prefixes only seed the last search: the first tier of operators is enough there.
+    SearchParameters first_tier = p;
+    first_tier.max_tier = 1;
+    const Hypothesis h = s.search.Run(ctx, Hypothesis(std::move(start)), first_tier, rng, &s.stats);
+    rules.clear();
+    for (const EvaluationPtr& r : h.rules()) rules.push_back(r->rule);
+  }
+  std::vector<EvaluationPtr> start;
+  for (const Rule& r : rules) {
+    if (EvaluationPtr ev = s.evaluator.Evaluate(r)) start.push_back(ev);
+  }
+  return Hypothesis(std::move(start));
+}
+
 Hypothesis MultiStartSearch::Run(SearchContext& context, const RuleSearch& search, const SearchParameters& p, Rng& rng,
                                  uint64_t seed, SearchStatistics* stats, PhaseProfile* profile) {
   SearchStatistics local;
   if (!stats) stats = &local;
+  // Every start searches with the first tier of operators; the winner alone is polished with
+  // the second tier's wider and dearer neighbourhoods.
+  SearchParameters first_tier = p;
+  first_tier.max_tier = 1;
   // Start k >= 1 on its own evaluator and generator.
   auto run_extra = [&](size_t k) {
     Start& s = *starts_[k - 1];
@@ -76,7 +110,9 @@ Hypothesis MultiStartSearch::Run(SearchContext& context, const RuleSearch& searc
     s.stats = s.search.MakeStatistics();
     Rng start_rng(StartSeed(seed, static_cast<int>(k)));
     SearchContext ctx{context.data, s.evaluator, context.score, context.parameters, nullptr};
-    s.best = s.search.Run(ctx, Hypothesis(), p, start_rng, &s.stats);
+    Hypothesis from;
+    if (k == 1 && parameters_.curriculum) from = Curriculum(s, context, first_tier, start_rng);
+    s.best = s.search.Run(ctx, std::move(from), first_tier, start_rng, &s.stats);
     s.score = s.best.Score(context.data, context.score);
   };
   const size_t extra = starts_.size();
@@ -92,7 +128,7 @@ Hypothesis MultiStartSearch::Run(SearchContext& context, const RuleSearch& searc
   std::vector<std::thread> pool;
   for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
   SearchStatistics first = search.MakeStatistics();
-  Hypothesis best = search.Run(context, Hypothesis(), p, rng, &first);
+  Hypothesis best = search.Run(context, Hypothesis(), first_tier, rng, &first);
   double best_score = best.Score(context.data, context.score);
   worker();
   for (std::thread& t : pool) t.join();
@@ -111,22 +147,25 @@ Hypothesis MultiStartSearch::Run(SearchContext& context, const RuleSearch& searc
   }
   stats->starts = static_cast<int>(extra) + 1;
   stats->best_start = winner;
-  if (winner == 0) {
-    stats->initial_score = first.initial_score;
-    stats->final_score = first.final_score;
-    return best;
+  stats->initial_score = first.initial_score;
+  stats->final_score = best_score;
+  if (winner > 0) {
+    // The caller keeps evaluations of its own evaluator: re-evaluate the winner's rules there
+    // (the same values, since an evaluation is a function of the rule and the data).
+    std::vector<EvaluationPtr> rules;
+    for (const EvaluationPtr& r : starts_[static_cast<size_t>(winner) - 1]->best.rules()) {
+      EvaluationPtr mine = context.evaluator.Evaluate(r->rule);
+      rules.push_back(mine ? mine : r);
+    }
+    best = Hypothesis(std::move(rules));
   }
-  const Start& w = *starts_[static_cast<size_t>(winner) - 1];
-  stats->initial_score = w.stats.initial_score;
-  stats->final_score = w.stats.final_score;
-  // The caller keeps evaluations of its own evaluator: re-evaluate the winner's rules there
-  // (the same values, since an evaluation is a function of the rule and the data).
-  std::vector<EvaluationPtr> rules;
-  for (const EvaluationPtr& r : w.best.rules()) {
-    EvaluationPtr mine = context.evaluator.Evaluate(r->rule);
-    rules.push_back(mine ? mine : r);
+  if (p.max_tier > 1) {
+    SearchStatistics polish = search.MakeStatistics();
+    best = search.Run(context, std::move(best), p, rng, &polish);
+    Accumulate(*stats, polish);
+    stats->final_score = polish.final_score;
   }
-  return Hypothesis(std::move(rules));
+  return best;
 }
 
 }  // namespace rulelab::learn

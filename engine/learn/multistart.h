@@ -1,8 +1,14 @@
 // A stronger search from scratch (issue 14): several searches from the default rule, each
 // with its own seed for the operator choice, on worker threads; the best final score wins,
-// ties going to the earlier start. Greedy rule-set search (Pasula et al. 2007, Fig. 2) lands
+// ties going to the earlier start, and is polished with the second tier of operators. Greedy rule-set search (Pasula et al. 2007, Fig. 2) lands
 // in very different local optima from seed to seed (libPRADA's README shows the same), so
 // the best of a few independent starts is much more reliable than any one of them.
+//
+// Start 1 is a curriculum (when `curriculum` is set): a search on the first n/2^m experiences
+// from the default rule, then one on twice as many from the rules it found, and so on up to
+// all n, the way incremental learning (the thesis's Algorithm 3) grows its rules, but as a
+// function of the data alone. Rules grown that way often beat any search from scratch on all
+// the data (incremental beat batch by 2.6 % to 16 % before this; issue 14).
 //
 // Determinism: start 0 is the single search the learner always ran (the caller's generator
 // and rule evaluator); start k >= 1 has its own generator, seeded from (seed, k), and its own
@@ -21,8 +27,10 @@
 namespace rulelab::learn {
 
 struct MultiStartParameters {
-  int starts = 1;   // searches from the default rule (1: the single search of Pasula et al.)
-  int threads = 0;  // threads for them, the caller's included (0: one per core)
+  int starts = 4;           // searches (1: the single search of Pasula et al.)
+  bool curriculum = true;   // start 1 grows its rules on doubling prefixes of the data
+  size_t curriculum_first = 8;  // ... from the first this many or more experiences
+  int threads = 0;          // threads for the starts, the caller's included (0: one per core)
 };
 
 // The generator seed of start k >= 1.
@@ -34,8 +42,10 @@ class MultiStartSearch {
   MultiStartSearch(const Dataset& data, const OutcomeParameters& outcomes, MultiStartParameters parameters);
   ~MultiStartSearch();
 
-  // Searches from the empty hypothesis. Start 0 uses `context` (its evaluator and data) and
-  // `rng`; the winner's rules are returned as evaluations of context.evaluator. Operator and
+  // Searches from the empty hypothesis. Every start uses the first tier of operators (search.h);
+  // the winner is then polished by a search with every tier (p.max_tier). Start 0 and the
+  // polish use `context` (its evaluator and data) and `rng`; the result's rules are
+  // evaluations of context.evaluator. Operator and
   // phase statistics of every start are added to `stats` and `profile`; stats->initial_score
   // and final_score are the winner's.
   Hypothesis Run(SearchContext& context, const RuleSearch& search, const SearchParameters& p, Rng& rng, uint64_t seed,
@@ -47,6 +57,8 @@ class MultiStartSearch {
 
  private:
   struct Start;
+  // The rules start 1 grows on prefixes of the data, to search from on all of it.
+  Hypothesis Curriculum(Start& s, const SearchContext& context, const SearchParameters& p, Rng& rng);
   const Dataset& data_;
   OutcomeParameters outcomes_;
   MultiStartParameters parameters_;

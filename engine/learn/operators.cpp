@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <span>
 
 #include "engine/learn/rule_edit.h"
 
@@ -284,6 +285,11 @@ class AddReferences : public SearchOperator {
 // sign) that leaves exactly one object in some experience where the first literal alone left
 // several. Under the prada language this reaches references libPRADA's language can state but
 // its search cannot find (issue 14).
+//
+// Such a rule replaces its parent and covers a subset of its experiences, so it can only pay
+// when the parent gives some experience only its noise probability and the new rule either
+// leaves that experience out or names one of its changed objects. Pairs that do neither are
+// not evaluated (the dearest part is learning each candidate's outcomes).
 class AddNarrowedReferences : public SearchOperator {
  public:
   const char* name() const override { return "AddNarrowedReferences"; }
@@ -291,6 +297,7 @@ class AddNarrowedReferences : public SearchOperator {
     const Vocabulary& v = ctx.data.vocabulary();
     for (const EvaluationPtr& r : h.rules()) {
       if (!ctx.InFocus(*r)) continue;
+      if (std::find(r->noise_only.begin(), r->noise_only.end(), true) == r->noise_only.end()) continue;
       const int fresh = FreshVariable(r->rule);
       if (fresh < 0 || fresh >= MaxVariables(ctx.parameters.language)) continue;
       std::vector<int> vars = RuleVariables(r->rule);
@@ -313,6 +320,7 @@ class AddNarrowedReferences : public SearchOperator {
             const auto key = CanonicalLess(first, second) ? std::pair{first, second} : std::pair{second, first};
             if (!proposed.insert(key).second) continue;
             const Literal pair[] = {first, second};
+            if (!MayPay(ctx, *r, pair, fresh)) continue;
             if (EvaluationPtr ev = ctx.evaluator.Specialize(*r, pair)) out.push_back({{ev}, -1});
           }
         }
@@ -357,11 +365,84 @@ class AddNarrowedReferences : public SearchOperator {
     return false;
   }
 
+  // Whether the rule with both literals leaves out an experience the parent explains only by
+  // noise, or covers one and binds the new reference to an object that changed in it.
+  static bool MayPay(const SearchContext& ctx, const RuleEvaluation& r, std::span<const Literal> pair, int fresh) {
+    for (size_t k = 0; k < r.covered.size(); ++k) {
+      if (!r.noise_only[k]) continue;
+      const PreparedExperience& e = ctx.data.at(r.covered[k].index);
+      Binding b = r.covered[k].binding;
+      int found = 0, object = -1;
+      for (int o = 0; o < e.pre.num_objects() && found < 2; ++o) {
+        if (IsActionObject(e, o)) continue;
+        b.object[static_cast<size_t>(fresh)] = static_cast<int16_t>(o);
+        if (LiteralHolds(e, pair[0], b) && LiteralHolds(e, pair[1], b)) {
+          ++found;
+          object = o;
+        }
+      }
+      if (found != 1 || Changed(e, e.pre.object(object))) return true;
+    }
+    return false;
+  }
+
+  static bool Changed(const PreparedExperience& e, ObjectId o) {
+    auto names = [&](const GroundAtom& a) { return std::find(a.args.begin(), a.args.begin() + a.arity, o) != a.args.begin() + a.arity; };
+    for (const GroundAtom& a : e.change.added) {
+      if (names(a)) return true;
+    }
+    for (const GroundAtom& a : e.change.deleted) {
+      if (names(a)) return true;
+    }
+    for (const auto& vc : e.change.values) {
+      if (names(vc.atom)) return true;
+    }
+    return false;
+  }
+
   static bool IsActionObject(const PreparedExperience& e, int local) {
     for (int i = 0; i < e.action.arity; ++i) {
       if (e.pre.IndexOf(e.action.args[static_cast<size_t>(i)]) == local) return true;
     }
     return false;
+  }
+};
+
+// A rule that would cover experiences now left to the default rule if it were more general,
+// but whose generalisation mixes two kinds of experience and scores worse, needs two steps at
+// once: generalise, then split on a literal (e.g. "grab(X): on(X Y) clear(X)" split on
+// inhandNil()). The greedy search never takes the first step alone. This operator proposes
+// the rule without one context literal or one deictic reference, split on a literal over its
+// variables, for generalisations that reach experiences no rule covers. (Not in Pasula or
+// libPRADA; issue 14.)
+class DropAndSplitOnLiterals : public SearchOperator {
+ public:
+  const char* name() const override { return "DropAndSplitOnLiterals"; }
+  void Propose(SearchContext& ctx, const Hypothesis& h, std::vector<Candidate>& out) override {
+    Bitset uncovered(ctx.data.size());
+    for (uint32_t i : h.Uncovered(ctx.data)) uncovered.Set(i);
+    if (uncovered.Count() == 0) return;
+    std::set<std::string> generalised;
+    for (const EvaluationPtr& r : h.rules()) {
+      if (!ctx.InFocus(*r)) continue;
+      std::vector<Rule> general;
+      for (size_t j = 0; j < r->rule.context.size(); ++j) general.push_back(WithoutLiteral(r->rule, j));
+      for (int var : r->rule.DeicticReferences()) general.push_back(WithoutVariable(r->rule, var));
+      for (Rule& g : general) {
+        if (!ctx.Admits(g) || !generalised.insert(ContextKey(g)).second) continue;
+        EvaluationPtr ev = ctx.evaluator.Evaluate(std::move(g));
+        if (!ev) continue;
+        Bitset reach = ev->coverage;
+        reach.Resize(ctx.data.size());
+        if (!reach.Intersects(uncovered)) continue;
+        ForEachAbsentPredicate(ctx.data.vocabulary(), ev->rule, [&](const Literal& l) {
+          if (Pointless(SplitCovered(ctx.data, *ev, l))) return;
+          EvaluationPtr yes = ctx.evaluator.Specialize(*ev, l);
+          EvaluationPtr no = ctx.evaluator.Specialize(*ev, Negated(l));
+          if (yes && no) out.push_back({{yes, no}, -1});
+        });
+      }
+    }
   }
 };
 
@@ -598,6 +679,7 @@ std::vector<std::unique_ptr<SearchOperator>> MakeAllOperators() {
   ops.push_back(std::make_unique<AddLiterals>());
   ops.push_back(std::make_unique<AddReferences>());
   ops.push_back(std::make_unique<AddNarrowedReferences>());
+  ops.push_back(std::make_unique<DropAndSplitOnLiterals>());
   ops.push_back(std::make_unique<GeneralizeEquality>());
   ops.push_back(std::make_unique<SplitOnEqualities>());
   ops.push_back(std::make_unique<SplitOnInequalities>());

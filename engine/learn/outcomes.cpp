@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <numeric>
 
@@ -53,8 +54,8 @@ std::vector<Literal> Union(const std::vector<Literal>& a, const std::vector<Lite
 class OutcomeSearch {
  public:
   OutcomeSearch(const Rule& rule, const Dataset& data, const std::vector<CoveredExperience>& covered,
-                const OutcomeParameters& p)
-      : rule_(rule), data_(data), covered_(covered), p_(p) {}
+                const OutcomeParameters& p, FitCache* fits)
+      : rule_(rule), data_(data), covered_(covered), p_(p), fits_(fits) {}
 
   // Index of the candidate with these literals, computing its explanation column once.
   int Candidate(const std::vector<Literal>& literals) {
@@ -105,7 +106,9 @@ class OutcomeSearch {
     }
     Evaluation ev;
     const auto t0 = std::chrono::steady_clock::now();
-    ev.fit = FitProbabilities(static_cast<int>(set.size()), patterns, p_.p_min, p_.min_noise, p_.fit_tolerance);
+    const int k = static_cast<int>(set.size());
+    ev.fit = fits_ ? fits_->Fit(k, patterns, p_.p_min, p_.min_noise, p_.fit_tolerance)
+                   : FitProbabilities(k, patterns, p_.p_min, p_.min_noise, p_.fit_tolerance);
     fit_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int id : set) ev.literals += static_cast<int>(literals_[static_cast<size_t>(id)].size());
     ev.objective = ev.fit.log_likelihood - p_.alpha * ev.literals;
@@ -121,6 +124,7 @@ class OutcomeSearch {
   const Dataset& data_;
   const std::vector<CoveredExperience>& covered_;
   const OutcomeParameters& p_;
+  FitCache* fits_;
   std::vector<std::vector<Literal>> literals_;
   std::vector<Column> columns_;
   std::map<std::vector<Literal>, int> index_;
@@ -128,6 +132,26 @@ class OutcomeSearch {
 };
 
 }  // namespace
+
+const FitResult& FitCache::Fit(int k, const std::vector<ExplanationPattern>& patterns, double p_min, double min_noise,
+                               double tolerance) {
+  // The key: k, then per pattern its weight's bits, its size and its outcomes (k <= 64).
+  key_.clear();
+  key_.push_back(static_cast<char>(k));
+  for (const ExplanationPattern& g : patterns) {
+    char bits[sizeof(double)];
+    std::memcpy(bits, &g.weight, sizeof(double));
+    key_.append(bits, sizeof(double));
+    key_.push_back(static_cast<char>(g.outcomes.size()));
+    for (int o : g.outcomes) key_.push_back(static_cast<char>(o));
+  }
+  if (auto it = fits_.find(key_); it != fits_.end()) {
+    ++hits_;
+    return it->second;
+  }
+  if (fits_.size() >= capacity_) fits_.clear();
+  return fits_.emplace(key_, FitProbabilities(k, patterns, p_min, min_noise, tolerance)).first->second;
+}
 
 bool VariabilisedChange(const Rule& rule, const PreparedExperience& e, const Binding& b, std::vector<Literal>* out) {
   // Inverse binding: local object -> the lowest variable bound to it.
@@ -167,8 +191,8 @@ bool VariabilisedChange(const Rule& rule, const PreparedExperience& e, const Bin
 }
 
 OutcomeModel LearnOutcomes(const Rule& rule, const Dataset& data, const std::vector<CoveredExperience>& covered,
-                           const OutcomeParameters& p) {
-  OutcomeSearch search(rule, data, covered, p);
+                           const OutcomeParameters& p, FitCache* fits) {
+  OutcomeSearch search(rule, data, covered, p, fits);
   // Candidate change sets, with the weight of the experiences that produced them.
   std::vector<std::pair<std::vector<Literal>, double>> proposals;
   std::map<std::vector<Literal>, size_t> proposal_index;

@@ -12,9 +12,12 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/learn/dataset.h"
+#include "engine/learn/fit.h"
 #include "engine/logic/coverage.h"
 #include "engine/logic/rule.h"
 
@@ -45,9 +48,33 @@ struct OutcomeModel {
   double fit_seconds = 0;         // time spent fitting probabilities
 };
 
+// Probability fits remembered by their explanation patterns. LearnOutcomes fits the same
+// small problems again and again (on libPRADA's scale data nine calls in ten repeat an
+// earlier one: rules with different contexts cover the same experiences, and outcome sets
+// differing by an outcome that explains nothing give the same patterns). A fit is a function
+// of its patterns, so the cache changes speed, never results. Holds at most `capacity` fits
+// (then starts afresh, so memory stays bounded). Not thread-safe: one per evaluator.
+class FitCache {
+ public:
+  explicit FitCache(size_t capacity = 1 << 15) : capacity_(capacity) {}
+  // FitProbabilities(k, patterns, p_min, min_noise, tolerance), from the cache when seen.
+  // REQUIRES: the same p_min, min_noise and tolerance on every call.
+  const FitResult& Fit(int k, const std::vector<ExplanationPattern>& patterns, double p_min, double min_noise,
+                       double tolerance);
+  size_t size() const { return fits_.size(); }
+  long long hits() const { return hits_; }
+
+ private:
+  size_t capacity_;
+  std::unordered_map<std::string, FitResult> fits_;
+  std::string key_;  // scratch
+  long long hits_ = 0;
+};
+
 // REQUIRES: every binding covers its experience under `rule` (action and context).
+// `fits` (optional) remembers probability fits across calls.
 OutcomeModel LearnOutcomes(const Rule& rule, const Dataset& data, const std::vector<CoveredExperience>& covered,
-                           const OutcomeParameters& parameters);
+                           const OutcomeParameters& parameters, FitCache* fits = nullptr);
 
 // The change of experience `e` under binding `b`, written over the rule's variables; false
 // when some changed object is not bound by any variable (or a value became undefined).

@@ -15,6 +15,15 @@ void Rename(Literal& l, const std::array<int, kMaxVariables>& map) {
   }
 }
 
+// The rule's action and context (its outcomes are dropped by Normalize anyway: copying them
+// is most of the cost of an edit).
+Rule ContextOnly(const Rule& rule) {
+  Rule r;
+  r.action = rule.action;
+  r.context = rule.context;
+  return r;
+}
+
 bool SameAtom(const Literal& a, const Literal& b) {
   return a.symbol == b.symbol && a.arity == b.arity && a.args == b.args;
 }
@@ -146,21 +155,21 @@ bool ContradictsContext(const Rule& rule, const Literal& l) {
 }
 
 Rule WithLiteral(const Rule& rule, const Literal& l) {
-  Rule r = rule;
+  Rule r = ContextOnly(rule);
   r.context.push_back(l);
   Normalize(r);
   return r;
 }
 
 Rule WithoutLiteral(const Rule& rule, size_t i) {
-  Rule r = rule;
+  Rule r = ContextOnly(rule);
   r.context.erase(r.context.begin() + static_cast<long>(i));
   Normalize(r);
   return r;
 }
 
 Rule WithoutVariable(const Rule& rule, int var) {
-  Rule r = rule;
+  Rule r = ContextOnly(rule);
   std::erase_if(r.context, [&](const Literal& l) {
     for (int i = 0; i < l.arity; ++i) {
       const Term t = l.args[static_cast<size_t>(i)];
@@ -173,7 +182,7 @@ Rule WithoutVariable(const Rule& rule, int var) {
 }
 
 Rule WithReplacedLiteral(const Rule& rule, size_t i, const Literal& l) {
-  Rule r = rule;
+  Rule r = ContextOnly(rule);
   r.context[i] = l;
   Normalize(r);
   return r;

@@ -18,7 +18,9 @@ double DefaultOperatorWeight(const std::string& name) {
   return 1;
 }
 
-int DefaultOperatorTier(const std::string& name) { return name == "AddNarrowedReferences" ? 2 : 1; }
+int DefaultOperatorTier(const std::string& name) {
+  return name == "AddNarrowedReferences" || name == "DropAndSplitOnLiterals" ? 2 : 1;
+}
 
 RuleSearch::RuleSearch() : operators_(MakeAllOperators()) {
   for (const auto& op : operators_) {
@@ -56,7 +58,7 @@ Hypothesis RuleSearch::Run(SearchContext& ctx, Hypothesis h, const SearchParamet
     // improvement.
     std::vector<double> w(operators_.size(), 0.0);
     double total = 0;
-    for (int tier = 1; tier <= 2 && total <= 0; ++tier) {
+    for (int tier = 1; tier <= p.max_tier && total <= 0; ++tier) {
       for (size_t i = 0; i < operators_.size(); ++i) {
         if (tiers_[i] != tier || !applicable[i] || weights_[i] <= 0) continue;
         w[i] = weights_[i];

@@ -27,6 +27,7 @@ struct SearchParameters {
   int max_steps = 10000;       // operator applications per search
   double success_bonus = 2.0;  // added to an operator's weight per recent success
   int success_window = 20;     // how many recent accepted steps count as recent
+  int max_tier = 2;            // 1: the first tier of operators only
 };
 
 struct OperatorStatistics {
