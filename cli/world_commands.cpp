@@ -10,7 +10,7 @@ namespace rulelab::cli {
 
 void AddSimulateCommand(CLI::App& app) {
   struct Options {
-    std::string symbols, rules, state, out, noise = "flip";
+    std::string symbols, rules, state, out, noise;
     int steps = 100;
     int episode = 0;
     uint64_t seed = 1;
@@ -25,13 +25,17 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--episode-length", opt->episode, "reset to the initial state every this many steps (0: never)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--noise", opt->noise, "what a noise outcome does: flip (one literal over the action's objects) or none")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"flip", "none"}));
+  cmd->add_option("--noise", opt->noise,
+                  "what a noise outcome does: world (as the world's noise.dat declares; the default when it has one), "
+                  "flip (one literal over the action's objects; the default otherwise) or none")
+      ->check(CLI::IsMember({"world", "flip", "none"}));
   cmd->add_option("--out", opt->out, "write the experiences here (SASAS)")->required();
   cmd->callback([opt]() {
     RulesWorldDescription d = OrExit(LoadRulesWorld(opt->symbols, opt->rules, opt->state));
-    d.noise = *ParseNoiseModel(opt->noise);
+    if (!opt->noise.empty()) d.noise = *ParseNoiseModel(opt->noise);
+    if (d.noise == NoiseModel::kDeclared && d.noise_rules.rules.empty()) {
+      throw Exit{kExitBadInput, "--noise world: " + NoiseRulesPath(opt->rules) + " declares no noise rules"};
+    }
     RulesWorld world(std::move(d));
     Rng rng(opt->seed);
     std::vector<Experience> experiences;

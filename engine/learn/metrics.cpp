@@ -4,12 +4,21 @@
 
 namespace rulelab::learn {
 
+double VariationalDistanceToTruth(const Prediction& truth, const Prediction& learned) {
+  double d = 0, unnamed = truth.noise;
+  for (const auto& [s, q] : learned.successors) d += std::fabs(truth.Probability(s) - q);
+  for (const auto& [s, p] : truth.successors) {
+    if (!learned.Contains(s)) unnamed += p;
+  }
+  return 0.5 * (d + std::fabs(unnamed - learned.noise));
+}
+
 Result<HeldOutMetrics> HeldOutMetrics::Make(const Vocabulary& vocabulary, const std::vector<Experience>& held_out,
-                                            const RuleSet* truth, const ScoreParameters& score) {
+                                            const TrueDistribution& truth, const ScoreParameters& score) {
   HeldOutMetrics m;
   m.vocabulary_ = &vocabulary;
   m.score_ = score;
-  m.has_truth_ = truth != nullptr;
+  m.has_truth_ = static_cast<bool>(truth);
   m.items_.reserve(held_out.size());
   for (size_t i = 0; i < held_out.size(); ++i) {
     Experience e = held_out[i];
@@ -19,7 +28,11 @@ Result<HeldOutMetrics> HeldOutMetrics::Make(const Vocabulary& vocabulary, const 
     auto prepared = Prepare(vocabulary, std::move(e));
     if (!prepared.ok()) return prepared.error().WithContext("held-out experience " + std::to_string(i));
     item.prepared = std::move(prepared).value();
-    if (truth) item.truth = Predict(*truth, item.pre, item.prepared.pre, item.prepared.action);
+    if (truth) {
+      auto t = truth(item.pre, item.prepared.action);
+      if (!t.ok()) return t.error().WithContext("held-out experience " + std::to_string(i));
+      item.truth = std::move(t).value();
+    }
     m.items_.push_back(std::move(item));
   }
   return m;
@@ -57,7 +70,7 @@ LearningMetrics HeldOutMetrics::Evaluate(const RuleSet& rules) const {
                                : (1 - noise) * kDefaultNoChangeFactor * score_.p_min_default;
     }
     ll += std::log(likelihood);
-    if (has_truth_) vd += VariationalDistance(item.truth, Predict(rules, item.pre, e.pre, e.action));
+    if (has_truth_) vd += VariationalDistanceToTruth(item.truth, Predict(rules, item.pre, e.pre, e.action));
   }
   const double n = static_cast<double>(items_.size());
   out.held_out_log_likelihood = ll / n;

@@ -2,10 +2,15 @@
 //  - held-out log-likelihood: the mean, per experience, of the score's log-likelihood
 //    (score.h) of experiences the learner never saw, e.g. from separate trajectories of the
 //    same world (engine/world/held_out.h). Any world has it;
-//  - variational distance to the truth: where the world's true rules are known (a rules
-//    world), the mean over fixed held-out (state, action) pairs of ½ Σ |P(s') − Q(s')|
-//    between the learned and the true predictions, with noise as one bin (Pasula et al.
-//    2007, §6; prediction.h).
+//  - variational distance to the truth: where the world's true dynamics are known (a rules
+//    world: its true rules and its noise model, RulesWorld::Distribution), the mean over fixed
+//    held-out (state, action) pairs of ½ Σ |P(s') − Q(s')| between the true next-state
+//    distribution P and the learned prediction Q (Pasula et al. 2007, §6). Q's noise outcome
+//    says "some state I do not name", so it is one bin, matched against the true
+//    probability of the states Q does not name. (Comparing with the true rules' own noise
+//    bin instead, as MeanVariationalDistance in prediction.h does, charges a learner that
+//    names what the world's noise does, and one that cannot tell noise that changes nothing
+//    from no change.)
 // Both judge a rule set as it stands: the default rule keeps the rule set's own noise
 // probability (it is not refitted to the held-out data).
 //
@@ -15,6 +20,7 @@
 // threads at once.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,12 +36,19 @@ struct LearningMetrics {
   std::optional<double> variational_distance;  // only with true rules
 };
 
+// The true next-state distribution for an action in a state (e.g. RulesWorld::Distribution).
+using TrueDistribution = std::function<Result<Prediction>(const State& pre, const GroundAtom& action)>;
+
+// ½ Σ |P(s') − Q(s')| with Q's noise as the bin of the states Q does not name (above).
+double VariationalDistanceToTruth(const Prediction& truth, const Prediction& learned);
+
 class HeldOutMetrics {
  public:
   // REQUIRES: the vocabulary outlives the result. Fails on an experience that does not fit
-  // the vocabulary. `truth`, when given, is the world's true rule set.
+  // the vocabulary, or when `truth` fails on one. `truth`, when given, is the world's true
+  // next-state distribution; it is asked once per held-out experience, here.
   static Result<HeldOutMetrics> Make(const Vocabulary& vocabulary, const std::vector<Experience>& held_out,
-                                     const RuleSet* truth, const ScoreParameters& score);
+                                     const TrueDistribution& truth, const ScoreParameters& score);
 
   LearningMetrics Evaluate(const RuleSet& rules) const;
   size_t size() const { return items_.size(); }
@@ -44,7 +57,7 @@ class HeldOutMetrics {
   struct Item {
     PreparedExperience prepared;  // derived pre-state, primitive post-state and change
     State pre;                    // the pre-state (primitives, objects unified)
-    Prediction truth;             // the true rules' prediction (when known)
+    Prediction truth;             // the true next-state distribution (when known)
   };
   const Vocabulary* vocabulary_ = nullptr;
   ScoreParameters score_;
