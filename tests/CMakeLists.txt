@@ -42,6 +42,10 @@ add_executable(rulelab_learn_tests
   engine/learn/learner_test.cpp
   engine/learn/reduction_test.cpp
   engine/learn/learner_update_test.cpp
+  engine/learn/rule_language_test.cpp
+  engine/learn/multistart_test.cpp
+  engine/learn/metrics_test.cpp
+  engine/experiment/experiment_jobs_test.cpp
   engine/world/rules_world_test.cpp
   api/learner_json_test.cpp
 )

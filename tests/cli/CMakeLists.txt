@@ -49,9 +49,14 @@ rulelab_cli_test(NAME missing_option EXIT 2 STREAM stderr
   ARGS score --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat)
 
 # The learner and the worlds from the command line.
-rulelab_cli_test(NAME learn_desktop_json EXIT 0
-  MATCH "\"score\":-40\\.6283"
-  ARGS learn --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat --seed 1 --json)
+# learn: its score checked against the written rules rescored, an optimum derived by hand and
+# libPRADA's figures; both rule languages (learn_rescore.py says how).
+add_test(NAME cli.learn_rescore COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/learn_rescore.py)
+set_tests_properties(cli.learn_rescore PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
+rulelab_cli_test(NAME learn_bad_rule_language EXIT 2 STREAM stderr
+  MATCH "--rule-language"
+  ARGS learn --symbols ${data}/desktop/symbols.dat --data ${data}/desktop/data.dat --rule-language libprada)
 rulelab_cli_test(NAME learn_bad_data EXIT 2 STREAM stderr
   MATCH "bad_data\\.dat:4:[0-9]+: unknown symbol 'flying'"
   ARGS learn --symbols ${data}/desktop/symbols.dat --data ${bad}/bad_data.dat)

@@ -231,5 +231,32 @@ TEST_F(PradaRulesTest, OutcomeWithoutChanges) {
   ExpectError(OneRule("grab(X)", "--", "  1\n"), 6, "outcome without changes (write <no-change>)");
 }
 
+// The checker of libPRADA's reader's constraints (PradaReaderProblems): the libPRADA files read
+// clean; a seventh variable, an object id libPRADA cannot write and a reference described
+// only by negated literals are each named with their rule.
+TEST_F(PradaRulesTest, LibpradasOwnRulesMeetItsReader) {
+  ASSERT_OK_AND_ASSIGN(RuleSet d, ReadRules(desktop_, DataPath("desktop/libprada_learned_rules.dat")));
+  EXPECT_TRUE(PradaReaderProblems(desktop_, d).empty());
+  ASSERT_OK_AND_ASSIGN(RuleSet s, ReadRules(scale_, DataPath("scale/libprada_learned_rules.dat")));
+  EXPECT_TRUE(PradaReaderProblems(scale_, s).empty());
+}
+TEST_F(PradaRulesTest, ReaderProblemsNameTheRuleAndTheCause) {
+  const std::string text = OneRule("grab(X)", "on(X Y)", "  1 inhand(X) -on(X Y)\n") + "\n" +
+                           OneRule("puton(X)", "-upright(Y)", "  1 on(Y X) upright(Y)\n") + "\n" +
+                           OneRule("grab(X)", "on(X Y) on(Y Z) on(Z V) on(V W) on(W U) on(U A)", "  1 <noise>\n") +
+                           "\n" + OneRule("grab(X)", "on(X 100)", "  1 <noise>\n");
+  ASSERT_OK_AND_ASSIGN(RuleSet rs, ParseRules(desktop_, text, "mixed.dat"));
+  const auto problems = PradaReaderProblems(desktop_, rs);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems[0].rule, 2u);
+  EXPECT_NE(problems[0].message.find("deictic reference Y occurs only in negated literals"), std::string::npos)
+      << problems[0].message;
+  EXPECT_EQ(problems[1].rule, 3u);
+  EXPECT_NE(problems[1].message.find("variable A"), std::string::npos) << problems[1].message;
+  EXPECT_EQ(problems[2].rule, 4u);
+  EXPECT_NE(problems[2].message.find("object 100"), std::string::npos) << problems[2].message;
+  EXPECT_NE(problems[0].message.find("puton(X) : -upright(Y)"), std::string::npos) << problems[0].message;
+}
+
 }  // namespace
 }  // namespace rulelab::prada

@@ -92,9 +92,20 @@ TEST(Learner, StepCapStopsTheSearch) {
   const Data d = Load("desktop/symbols.dat", "desktop/data.dat");
   LearnerParameters p;
   p.search.max_steps = 3;
+  p.multistart.starts = 1;
+  p.search.max_tier = 1;  // no polish: one search
   Learner learner(d.v, p);
   ASSERT_OK(learner.Fit(d.experiences));
   EXPECT_LE(learner.statistics().search.steps, 3);
+  // The cap is per search: every start, the polish too (and each stage of the curriculum
+  // start, left out here).
+  p.multistart.starts = 4;
+  p.multistart.curriculum = false;
+  p.search.max_tier = 2;
+  Learner several(d.v, p);
+  ASSERT_OK(several.Fit(d.experiences));
+  EXPECT_EQ(several.statistics().search.starts, 4);
+  EXPECT_LE(several.statistics().search.steps, 3 * (4 + 1));
 }
 
 TEST(Learner, EmptyDataLearnsOnlyTheDefaultRule) {

@@ -136,6 +136,81 @@ TEST_F(OperatorTest, AddReferencesWithPositiveAndNegatedLiterals) {
   EXPECT_TRUE(Contains(texts, Normal("puton(X)", "-upright(Y)")));
 }
 
+TEST_F(OperatorTest, AddReferencesUnderPradaUsesPositiveLiteralsOnly) {
+  LoadDesktop();
+  f_->parameters().language = RuleLanguage::kPrada;
+  const auto texts = Propose("AddReferences", With({{"grab(X)", ""}, {"puton(X)", ""}}));
+  EXPECT_TRUE(Contains(texts, Normal("grab(X)", "on(X Y)")));
+  EXPECT_FALSE(Contains(texts, Normal("puton(X)", "-upright(Y)")));
+  for (const auto& t : texts) EXPECT_EQ(t.find("-"), std::string::npos) << t;
+}
+
+TEST_F(OperatorTest, DropsUnderPradaKeepEveryReferencePositive) {
+  LoadDesktop();
+  // Dropping inhand(Y) would leave Y described by -upright(Y) alone.
+  const Hypothesis h = With({{"puton(X)", "inhand(Y) -upright(Y)"}});
+  EXPECT_TRUE(Contains(Propose("DropContextLiterals", h), Normal("puton(X)", "-upright(Y)")));
+  f_->parameters().language = RuleLanguage::kPrada;
+  const auto texts = Propose("DropContextLiterals", h);
+  EXPECT_FALSE(Contains(texts, Normal("puton(X)", "-upright(Y)")));
+  EXPECT_TRUE(Contains(texts, Normal("puton(X)", "inhand(Y)")));
+}
+
+TEST_F(OperatorTest, AddReferencesStopsAtPradasSixVariables) {
+  LoadDesktop();
+  // X Y Z V W U are taken: under prada there is no seventh variable to add.
+  const Hypothesis h = With({{"grab(X)", "on(X Y) on(Y Z) on(Z V) on(V W) table(U)"}});
+  f_->parameters().language = RuleLanguage::kPrada;
+  EXPECT_TRUE(Propose("AddReferences", h).empty());
+  EXPECT_TRUE(Propose("AddNarrowedReferences", h).empty());
+}
+
+TEST_F(OperatorTest, AddNarrowedReferencesSinglesOutWhatOneLiteralCannot) {
+  LoadDesktop();
+  // In two puton experiences a knocked-over block becomes upright again. Under prada no one
+  // positive literal names that block (there are many blocks), but block(Z) -upright(Z) names
+  // the held one everywhere else and leaves those two out.
+  f_->parameters().language = RuleLanguage::kPrada;
+  const Hypothesis h = With({{"puton(X)", "inhand(Y)"}});
+  const auto single = Propose("AddReferences", h);
+  EXPECT_FALSE(Contains(single, Normal("puton(X)", "inhand(Y) block(Z) -upright(Z)")));
+  const auto texts = Propose("AddNarrowedReferences", h);
+  EXPECT_TRUE(Contains(texts, Normal("puton(X)", "inhand(Y) block(Z) -upright(Z)")));
+  for (const auto& t : texts) {
+    Rule r = testing::MustParseRule(f_->vocabulary(), t.substr(0, t.find(" : ")), t.substr(t.find(" : ") + 3), {"1 <noise>"});
+    EXPECT_TRUE(InLanguage(r, RuleLanguage::kPrada)) << t;
+  }
+  // A rule whose every experience an outcome explains gets no narrowed references.
+  const Hypothesis explained = With({{"puton(X)", "inhand(Y) block(Z) -upright(Z)"}});
+  for (bool noise : explained.rules()[0]->noise_only) ASSERT_FALSE(noise);
+  EXPECT_TRUE(Propose("AddNarrowedReferences", explained).empty());
+}
+
+TEST_F(OperatorTest, DropAndSplitOnLiteralsGeneralisesOverUncoveredExperiencesAndSplits) {
+  LoadDesktop();
+  // grab(X) : on(X Y) -clear(X) leaves the grabs of clear blocks to the default rule; without
+  // -clear(X), split on clear(X), the rule covers them apart from the others.
+  const Hypothesis h = With({{"grab(X)", "on(X Y) -clear(X)"}});
+  EXPECT_TRUE(Contains(Propose("DropAndSplitOnLiterals", h),
+                       Normal("grab(X)", "on(X Y) clear(X)") + " | " + Normal("grab(X)", "on(X Y) -clear(X)")));
+  bool reaches = false;
+  const auto uncovered = h.Uncovered(f_->data());
+  auto op = MakeOperator("DropAndSplitOnLiterals");
+  std::vector<Candidate> out;
+  op->Propose(f_->context(), h, out);
+  ASSERT_FALSE(out.empty());
+  for (const Candidate& c : out) {
+    ASSERT_EQ(c.add.size(), 2u);  // a split: two rules, with one literal and with its negation
+    EXPECT_EQ(c.add[0]->rule.context.size(), c.add[1]->rule.context.size());
+    for (const auto& r : c.add) {
+      for (uint32_t i : uncovered) reaches = reaches || r->coverage.Test(i);
+    }
+  }
+  EXPECT_TRUE(reaches);
+  // With nothing left to the default rule there is nothing to reach.
+  EXPECT_TRUE(Propose("DropAndSplitOnLiterals", With({{"grab(X)", ""}, {"puton(X)", ""}})).empty());
+}
+
 TEST_F(OperatorTest, GeneralizeEquality) {
   LoadDesktop();
   const auto texts = Propose("GeneralizeEquality", With({{"grab(X)", "size(X)=3"}}));
