@@ -12,6 +12,8 @@ target_compile_definitions(bench_learn PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOU
 add_executable(learn_quality learn_quality.cpp)
 target_link_libraries(learn_quality PRIVATE rulelab_engine)
 target_compile_definitions(learn_quality PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(learn_scaling learn_scaling.cpp)
+target_link_libraries(learn_scaling PRIVATE rulelab_engine)
 add_executable(learn_truth learn_truth.cpp)
 target_link_libraries(learn_truth PRIVATE rulelab_engine)
 add_executable(learn_agreement learn_agreement.cpp)

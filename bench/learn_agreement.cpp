@@ -3,7 +3,7 @@
 // last step with its spread, the mean learning time per step, and the gap of each setting
 // to the first one.
 //   build/bench/learn_agreement --world rules:data/worlds/slippery --settings batch,incremental \
-//       --runs 50 --steps 100 --jobs 2 [--csv steps.csv] [--set restart_growth=1.25 ...]
+//       --runs 50 --steps 100 --jobs 2 [--noise flip] [--csv steps.csv] [--set restart_growth=1.25 ...]
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,12 +13,14 @@
 #include "api/world_spec.h"
 #include "bench/learner_options.h"
 #include "engine/experiment/experiment.h"
+#include "engine/world/rules_world.h"
 
 int main(int argc, char** argv) {
   using namespace rulelab;
   std::string world = "rules:data/worlds/slippery/symbols.dat,data/worlds/slippery/rules.dat,data/worlds/slippery/state12.dat";
   std::string settings = "batch,incremental";
-  std::string csv;  // --csv PATH: every step record (StepsCsv)
+  std::string csv;    // --csv PATH: every step record (StepsCsv)
+  std::string noise;  // --noise world|flip|none: a rules world's noise model
   ExperimentSpec spec;
   spec.runs = 50;
   spec.steps = 100;
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     else if (a == "--jobs") spec.jobs = std::atoi(v.c_str());
     else if (a == "--seed") spec.seed = std::strtoull(v.c_str(), nullptr, 10);
     else if (a == "--csv") csv = v;
+    else if (a == "--noise") noise = v;
     else if (a == "--set") {
       if (!bench::ApplyLearnerOption(spec.learner, v)) {
         std::fprintf(stderr, "unknown --set %s\n", v.c_str());
@@ -45,7 +48,27 @@ int main(int argc, char** argv) {
   spec.settings.clear();
   std::stringstream ss(settings);
   for (std::string s; std::getline(ss, s, ',');) spec.settings.push_back(s);
-  auto factory = api::ParseWorldSpec(world);
+  Result<WorldFactory> factory = api::ParseWorldSpec(world);
+  if (factory.ok() && !noise.empty()) {
+    // A rules world with another noise model: rules:<symbols>,<rules>,<state> only.
+    const std::string files = world.substr(world.find(':') + 1);
+    const size_t a = files.find(','), b = files.rfind(',');
+    const auto model = ParseNoiseModel(noise);
+    if (world.rfind("rules:", 0) != 0 || a == std::string::npos || a == b || !model) {
+      std::fprintf(stderr, "--noise needs --world rules:<symbols>,<rules>,<state> and world|flip|none\n");
+      return 2;
+    }
+    auto d = LoadRulesWorld(files.substr(0, a), files.substr(a + 1, b - a - 1), files.substr(b + 1));
+    if (!d.ok()) {
+      std::fprintf(stderr, "%s\n", d.error().message().c_str());
+      return 2;
+    }
+    d.value().noise = *model;
+    auto shared = std::make_shared<const RulesWorldDescription>(std::move(d).value());
+    factory = WorldFactory([shared]() -> Result<std::unique_ptr<World>> {
+      return std::unique_ptr<World>(std::make_unique<RulesWorld>(*shared));
+    });
+  }
   if (!factory.ok()) {
     std::fprintf(stderr, "%s\n", factory.error().message().c_str());
     return 2;
