@@ -60,7 +60,11 @@ void Learner::EndStatistics(Clock::time_point t0) {
 
 Hypothesis Learner::SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus) {
   SearchContext ctx{*data_, *evaluator_, parameters_.score, parameters_.operators, focus};
-  return search_.Run(ctx, std::move(start), parameters_.search, rng_, &statistics_.search);
+  // A focused search, after nearly every new experience, keeps to the first tier of operators;
+  // the second tier's dearer neighbourhoods wait for the periodic full searches (search.h).
+  SearchParameters p = parameters_.search;
+  if (focus) p.max_tier = 1;
+  return search_.Run(ctx, std::move(start), p, rng_, &statistics_.search);
 }
 
 Hypothesis Learner::SearchFromScratch() {

@@ -56,7 +56,7 @@ struct OutcomeModel {
 // (then starts afresh, so memory stays bounded). Not thread-safe: one per evaluator.
 class FitCache {
  public:
-  explicit FitCache(size_t capacity = 1 << 15) : capacity_(capacity) {}
+  explicit FitCache(size_t capacity = 1 << 12) : capacity_(capacity) {}
   // FitProbabilities(k, patterns, p_min, min_noise, tolerance), from the cache when seen.
   // REQUIRES: the same p_min, min_noise and tolerance on every call.
   const FitResult& Fit(int k, const std::vector<ExplanationPattern>& patterns, double p_min, double min_noise,
