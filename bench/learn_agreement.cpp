@@ -2,7 +2,7 @@
 // for chosen settings and learner parameters; prints, per setting, the mean score after the
 // last step with its spread, the mean learning time per step, and the gap of each setting
 // to the first one.
-//   build/bench/learn_agreement --world rules:data/worlds/slippery --settings batch,incremental \
+//   build/bench/learn_agreement --world rules:data/worlds/slippery --settings batch,incremental
 //       --runs 50 --steps 100 --jobs 2 [--noise flip] [--csv steps.csv] [--set restart_growth=1.25 ...]
 #include <cmath>
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include "bench/learner_options.h"
 #include "engine/experiment/experiment.h"
 #include "engine/world/rules_world.h"
+#include "engine/world/world_factory.h"
 
 int main(int argc, char** argv) {
   using namespace rulelab;
@@ -48,27 +49,19 @@ int main(int argc, char** argv) {
   spec.settings.clear();
   std::stringstream ss(settings);
   for (std::string s; std::getline(ss, s, ',');) spec.settings.push_back(s);
-  Result<WorldFactory> factory = api::ParseWorldSpec(world);
-  if (factory.ok() && !noise.empty()) {
-    // A rules world with another noise model: rules:<symbols>,<rules>,<state> only.
-    const std::string files = world.substr(world.find(':') + 1);
-    const size_t a = files.find(','), b = files.rfind(',');
+  Result<WorldSpec> world_spec = api::ParseWorldSpec(world);
+  if (world_spec.ok() && !noise.empty()) {
+    // A rules world with another noise model than its own.
+    auto* rules = std::get_if<RulesWorldSpec>(&world_spec.value());
     const auto model = ParseNoiseModel(noise);
-    if (world.rfind("rules:", 0) != 0 || a == std::string::npos || a == b || !model) {
-      std::fprintf(stderr, "--noise needs --world rules:<symbols>,<rules>,<state> and world|flip|none\n");
+    if (!rules || !model) {
+      std::fprintf(stderr, "--noise needs --world rules:... and world|flip|none\n");
       return 2;
     }
-    auto d = LoadRulesWorld(files.substr(0, a), files.substr(a + 1, b - a - 1), files.substr(b + 1));
-    if (!d.ok()) {
-      std::fprintf(stderr, "%s\n", d.error().message().c_str());
-      return 2;
-    }
-    d.value().noise = *model;
-    auto shared = std::make_shared<const RulesWorldDescription>(std::move(d).value());
-    factory = WorldFactory([shared]() -> Result<std::unique_ptr<World>> {
-      return std::unique_ptr<World>(std::make_unique<RulesWorld>(*shared));
-    });
+    rules->noise = *model;
   }
+  Result<WorldFactory> factory =
+      world_spec.ok() ? MakeWorldFactory(world_spec.value()) : Result<WorldFactory>(world_spec.error());
   if (!factory.ok()) {
     std::fprintf(stderr, "%s\n", factory.error().message().c_str());
     return 2;

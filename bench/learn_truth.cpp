@@ -2,7 +2,7 @@
 // the learned rules against the world's true rules on held-out (state, action) pairs from
 // separate trajectories (engine/learn/metrics.h): variational distance and held-out
 // log-likelihood, per training seed, and their medians.
-//   build/bench/learn_truth --world data/worlds/slippery --state state.dat --experiences 500 \
+//   build/bench/learn_truth --world data/worlds/slippery --state state.dat --experiences 500
 //       --seeds 1-5 [--noise world|flip|none] [--episode 50] [--held-out 40x50] [--set k=v ...]
 // Training seed s samples the training trajectories from Rng(s) and seeds the learner with s.
 #include <algorithm>

@@ -18,6 +18,10 @@ add_executable(rulelab_engine_tests
   engine/formats/prada_experiences_test.cpp
   engine/formats/prada_rules_test.cpp
   engine/formats/prada_check_test.cpp
+  engine/formats/ppddl_parser_test.cpp
+  engine/formats/ppddl_writer_test.cpp
+  engine/formats/ppddl_import_test.cpp
+  engine/formats/ppddl_export_test.cpp
 )
 target_include_directories(rulelab_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rulelab_engine_tests PRIVATE rulelab_engine GTest::gtest_main)
@@ -26,6 +30,9 @@ gtest_discover_tests(rulelab_engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(rulelab_api_tests
   api/json_mapping_test.cpp
+  api/scenario_json_test.cpp
+  api/requests_test.cpp
+  api/world_spec_test.cpp
 )
 target_include_directories(rulelab_api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rulelab_api_tests PRIVATE rulelab_api rulelab_engine GTest::gtest_main)

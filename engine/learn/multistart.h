@@ -1,8 +1,9 @@
 // A stronger search from scratch (issue 14): several searches from the default rule, each
 // with its own seed for the operator choice, on worker threads; the best final score wins,
-// ties going to the earlier start, and is polished with the second tier of operators. Greedy rule-set search (Pasula et al. 2007, Fig. 2) lands
-// in very different local optima from seed to seed (libPRADA's README shows the same), so
-// the best of a few independent starts is much more reliable than any one of them.
+// ties going to the earlier start, and is polished with the second tier of operators.
+// Greedy rule-set search (Pasula et al. 2007, Fig. 2) lands in very different local optima
+// from seed to seed (libPRADA's README shows the same), so the best of a few independent
+// starts is much more reliable than any one of them.
 //
 // Start 1 is a curriculum (when `curriculum` is set): a search on the first n/2^m experiences
 // from the default rule, then one on twice as many from the rules it found, and so on up to
@@ -22,16 +23,10 @@
 #include <memory>
 #include <vector>
 
+#include "engine/learn/parameters.h"  // MultiStartParameters
 #include "engine/learn/search.h"
 
 namespace rulelab::learn {
-
-struct MultiStartParameters {
-  int starts = 4;           // searches (1: the single search of Pasula et al.)
-  bool curriculum = true;   // start 1 grows its rules on doubling prefixes of the data
-  size_t curriculum_first = 8;  // ... from the first this many or more experiences
-  int threads = 0;          // threads for the starts, the caller's included (0: one per core)
-};
 
 // The generator seed of start k >= 1.
 uint64_t StartSeed(uint64_t seed, int start);

@@ -29,21 +29,10 @@
 
 #include "engine/core/rng.h"
 #include "engine/learn/hypothesis.h"
+#include "engine/learn/parameters.h"
 #include "engine/learn/rule_language.h"
 
 namespace rulelab::learn {
-
-struct OperatorParameters {
-  // ExplainExperiences names at most this many changed objects as deictic references
-  // (libPRADA: none at all when 6 or more objects changed).
-  int max_explain_references = 5;
-  // ExplainExperiences includes negated literals over the objects in the first context.
-  bool explain_negations = false;
-  // ExplainExperiences trims its rule literal by literal (Pasula's step 4).
-  bool explain_trim = true;
-  // Which rules the operators may propose (rule_language.h).
-  RuleLanguage language = RuleLanguage::kExtended;
-};
 
 struct SearchContext {
   const Dataset& data;

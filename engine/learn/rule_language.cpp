@@ -7,16 +7,6 @@ namespace {
 constexpr int kPradaVariables = 6;
 }  // namespace
 
-const char* RuleLanguageName(RuleLanguage language) {
-  return language == RuleLanguage::kPrada ? "prada" : "extended";
-}
-
-std::optional<RuleLanguage> ParseRuleLanguage(const std::string& name) {
-  if (name == "extended") return RuleLanguage::kExtended;
-  if (name == "prada") return RuleLanguage::kPrada;
-  return std::nullopt;
-}
-
 int MaxVariables(RuleLanguage language) {
   return language == RuleLanguage::kPrada ? kPradaVariables : kMaxVariables;
 }

@@ -13,19 +13,10 @@
 //      * at most six variables, the names libPRADA's reader knows: X Y Z V W U.
 #pragma once
 
-#include <cstdint>
-#include <optional>
-#include <string>
-
+#include "engine/learn/parameters.h"  // RuleLanguage, its names
 #include "engine/logic/rule.h"
 
 namespace rulelab::learn {
-
-enum class RuleLanguage : uint8_t { kExtended, kPrada };
-
-// "extended", "prada".
-const char* RuleLanguageName(RuleLanguage language);
-std::optional<RuleLanguage> ParseRuleLanguage(const std::string& name);
 
 // The number of variables a rule may use in the language.
 int MaxVariables(RuleLanguage language);

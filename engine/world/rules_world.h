@@ -42,7 +42,7 @@ struct RulesWorldDescription {
   RuleSet rules;          // the true dynamics
   State initial;          // primitives only
   NoiseModel noise = NoiseModel::kFlipLiteral;
-  RuleSet noise_rules;    // what noise does (kDeclared); empty when the world declares none
+  RuleSet noise_rules{};  // what noise does (kDeclared); empty when the world declares none
 };
 
 // The noise rules file of a world, next to its rules file: <dir of rules>/noise.dat.

@@ -73,8 +73,8 @@ TEST(Learner, SameDataParametersAndSeedGiveIdenticalRules) {
 TEST(Learner, StatisticsAccountForEveryStep) {
   const Data d = Load("desktop/symbols.dat", "desktop/data.dat");
   Learner learner(d.v, LearnerParameters{});
-  ASSERT_OK(learner.Fit(d.experiences));
-  const auto& s = learner.statistics();
+  ASSERT_OK_AND_ASSIGN(const LearnReport report, learner.Fit(d.experiences));
+  const LearnStatistics& s = report.statistics;
   long long applied = 0, accepted = 0;
   for (const auto& o : s.search.operators) {
     applied += o.applied;
@@ -95,17 +95,17 @@ TEST(Learner, StepCapStopsTheSearch) {
   p.multistart.starts = 1;
   p.search.max_tier = 1;  // no polish: one search
   Learner learner(d.v, p);
-  ASSERT_OK(learner.Fit(d.experiences));
-  EXPECT_LE(learner.statistics().search.steps, 3);
+  ASSERT_OK_AND_ASSIGN(const LearnReport report, learner.Fit(d.experiences));
+  EXPECT_LE(report.statistics.search.steps, 3);
   // The cap is per search: every start, the polish too (and each stage of the curriculum
   // start, left out here).
   p.multistart.starts = 4;
   p.multistart.curriculum = false;
   p.search.max_tier = 2;
   Learner several(d.v, p);
-  ASSERT_OK(several.Fit(d.experiences));
-  EXPECT_EQ(several.statistics().search.starts, 4);
-  EXPECT_LE(several.statistics().search.steps, 3 * (4 + 1));
+  ASSERT_OK_AND_ASSIGN(const LearnReport report4, several.Fit(d.experiences));
+  EXPECT_EQ(report4.statistics.search.starts, 4);
+  EXPECT_LE(report4.statistics.search.steps, 3 * (4 + 1));
 }
 
 TEST(Learner, EmptyDataLearnsOnlyTheDefaultRule) {

@@ -41,7 +41,7 @@ struct Learned {
 Learned Fit(const Data& d, LearnerParameters p) {
   Learner learner(d.v, p);
   EXPECT_TRUE(learner.Fit(d.experiences).ok());
-  return {prada::WriteRules(d.v, learner.rules()), learner.score(), learner.statistics().search.best_start};
+  return {prada::WriteRules(d.v, learner.rules()), learner.score(), learner.report().statistics.search.best_start};
 }
 
 TEST(MultiStart, ResultsDoNotDependOnTheNumberOfThreads) {
@@ -108,7 +108,7 @@ TEST(MultiStart, StatisticsAccountForEveryStart) {
   p.multistart.starts = 3;
   Learner learner(d.v, p);
   ASSERT_OK(learner.Fit(d.experiences));
-  const SearchStatistics& s = learner.statistics().search;
+  const SearchStatistics& s = learner.report().statistics.search;
   EXPECT_EQ(s.starts, 3);
   EXPECT_GE(s.best_start, 0);
   EXPECT_LT(s.best_start, 3);
