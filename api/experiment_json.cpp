@@ -27,6 +27,18 @@ Result<int> Count(const Json& v, const std::string& key, int hi) {
   return v.get<int>();
 }
 
+Result<HeldOutSpec> HeldOutFromJson(const Json& v) {
+  if (!v.is_object()) return Bad("held_out", "expected an object");
+  HeldOutSpec h;
+  RULELAB_RETURN_IF_ERROR(CheckObject(v, "held_out", {"trajectories", "steps", "every"}, {"trajectories", "steps"}));
+  RULELAB_ASSIGN_OR_RETURN(h.trajectories, Count(v["trajectories"], "held_out.trajectories", kMaxHeldOutTrajectories));
+  RULELAB_ASSIGN_OR_RETURN(h.steps, Count(v["steps"], "held_out.steps", kMaxExperimentSteps));
+  if (v.contains("every")) {
+    RULELAB_ASSIGN_OR_RETURN(h.every, Count(v["every"], "held_out.every", kMaxExperimentSteps));
+  }
+  return h;
+}
+
 }  // namespace
 
 Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j) {
@@ -51,6 +63,8 @@ Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j) {
         return Bad("learner.seed", "each run's learners are seeded from the experiment's seed");
       }
       RULELAB_ASSIGN_OR_RETURN(r.learner, LearnerParametersFromJson(v, "learner", r.learner));
+    } else if (k == "held_out") {
+      RULELAB_ASSIGN_OR_RETURN(r.held_out, HeldOutFromJson(v));
     } else {
       return Bad(k, "unknown member '" + k + "'");
     }
@@ -67,8 +81,13 @@ Result<ExperimentRequest> ExperimentRequestFromBody(std::string_view body) {
 Json ToJson(const ExperimentRequest& r) {
   Json learner = ToJson(r.learner);
   for (const char* set_per_run : {"seed", "mode", "reduction"}) learner.erase(set_per_run);
-  return {{"world", ToJson(r.world)}, {"settings", r.settings}, {"runs", r.runs},
-          {"steps", r.steps},         {"seed", r.seed},         {"learner", learner}};
+  Json j = {{"world", ToJson(r.world)}, {"settings", r.settings}, {"runs", r.runs},
+            {"steps", r.steps},         {"seed", r.seed},         {"learner", learner}};
+  // Only when asked for, so that requests stored before held-out metrics read back the same.
+  if (r.held_out.trajectories > 0) {
+    j["held_out"] = {{"trajectories", r.held_out.trajectories}, {"steps", r.held_out.steps}, {"every", r.held_out.every}};
+  }
+  return j;
 }
 
 std::string ExperimentRequestText(const ExperimentRequest& r) { return ToJson(r).dump(); }
@@ -80,6 +99,7 @@ ExperimentSpec ToExperimentSpec(const ExperimentRequest& r) {
   spec.steps = r.steps;
   spec.seed = r.seed;
   spec.learner = r.learner;
+  spec.held_out = r.held_out;
   return spec;
 }
 
@@ -90,13 +110,17 @@ Json SummaryJson(const ExperimentResult& r) {
     Json points = Json::array();
     for (size_t t = 0; t < summary[s].size(); ++t) {
       const SummaryPoint& p = summary[s][t];
-      points.push_back({{"step", t + 1},
-                        {"mean_seconds", p.mean_seconds},
-                        {"sd_seconds", p.sd_seconds},
-                        {"mean_score", Number(p.mean_score)},
-                        {"sd_score", Number(p.sd_score)},
-                        {"mean_experiences_stored", p.mean_stored},
-                        {"mean_rules", p.mean_rules}});
+      Json point = {{"step", t + 1},
+                    {"mean_seconds", p.mean_seconds},
+                    {"sd_seconds", p.sd_seconds},
+                    {"mean_score", Number(p.mean_score)},
+                    {"sd_score", Number(p.sd_score)},
+                    {"mean_experiences_stored", p.mean_stored},
+                    {"mean_rules", p.mean_rules}};
+      // Only on the steps they were measured.
+      if (p.mean_held_out_log_likelihood) point["mean_held_out_log_likelihood"] = Number(*p.mean_held_out_log_likelihood);
+      if (p.mean_variational_distance) point["mean_variational_distance"] = Number(*p.mean_variational_distance);
+      points.push_back(std::move(point));
     }
     by_setting[r.spec.settings[s]] = std::move(points);
   }

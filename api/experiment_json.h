@@ -3,8 +3,10 @@
 // `rulelab experiment` writes as summary.json and the server serves.
 //
 // Request: {"world":{...as for a session...},"settings":"all"|["batch",...],"runs":50,
-//           "steps":100,"seed":1,"learner":{...learner parameters, but no seed...}}
-// every member optional (the defaults shown; the learner's defaults are LearnerParameters').
+//           "steps":100,"seed":1,"learner":{...learner parameters, but no seed...},
+//           "held_out":{"trajectories":20,"steps":25,"every":10}}
+// every member optional (the defaults shown; the learner's defaults are LearnerParameters';
+// without "held_out", no held-out metrics; in it "every" is optional, default 10).
 #pragma once
 
 #include <string>
@@ -19,6 +21,7 @@ namespace rulelab::api {
 
 inline constexpr int kMaxExperimentRuns = 200;
 inline constexpr int kMaxExperimentSteps = 1000;
+inline constexpr int kMaxHeldOutTrajectories = 200;
 
 struct ExperimentRequest {
   WorldRequest world;
@@ -27,6 +30,7 @@ struct ExperimentRequest {
   int steps = 100;                  // [1, kMaxExperimentSteps]
   uint64_t seed = 1;
   learn::LearnerParameters learner;  // its seed, mode and reduction are set per run and setting
+  HeldOutSpec held_out;              // none unless asked for
 };
 
 // Strict, as the other requests; the settings' names are checked by ValidateSpec.
@@ -41,7 +45,9 @@ ExperimentSpec ToExperimentSpec(const ExperimentRequest& r);
 
 // {"settings":[...],"runs","steps","seed","seconds","cancelled",
 //  "summary":{"<setting>":[{"step","mean_seconds","sd_seconds","mean_score","sd_score",
-//                           "mean_experiences_stored","mean_rules"}...]}}
+//                           "mean_experiences_stored","mean_rules"
+//                           [,"mean_held_out_log_likelihood"][,"mean_variational_distance"]}...]}}
+// the held-out means on the steps they were measured (rules worlds only: the distance)
 Json SummaryJson(const ExperimentResult& r);
 std::string SummaryText(const ExperimentResult& r);
 

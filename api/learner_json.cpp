@@ -29,6 +29,7 @@ Json ToJson(const learn::LearnerParameters& p) {
           {"p_min", p.score.p_min},
           {"p_min_default", p.score.p_min_default},
           {"max_steps", p.search.max_steps},
+          {"rule_language", learn::RuleLanguageName(p.operators.language)},
           {"seed", p.seed}};
 }
 
@@ -61,6 +62,10 @@ Result<learn::LearnerParameters> LearnerParametersFromJson(const Json& j, const 
       RULELAB_ASSIGN_OR_RETURN(uint64_t steps, GetUnsigned(x, mp, 1000000));
       if (steps == 0) return Bad(mp, "must be at least 1");
       p.search.max_steps = static_cast<int>(steps);
+    } else if (k == "rule_language") {
+      const auto l = x.is_string() ? learn::ParseRuleLanguage(x.get<std::string>()) : std::nullopt;
+      if (!l) return Bad(mp, "must be \"extended\" or \"prada\"");
+      p.operators.language = *l;
     } else if (k == "seed") {
       RULELAB_ASSIGN_OR_RETURN(p.seed, GetUnsigned(x, mp, UINT64_MAX));
     } else {

@@ -1,7 +1,10 @@
 // JSON of learner parameters and of a learner's whole state (save / restore).
 //
 //   parameters  {"mode":"incremental","reduction":"exact","weighted":true,"alpha":0.5,
-//                "p_min":1e-10,"p_min_default":1e-11,"max_steps":10000,"seed":1}
+//                "p_min":1e-10,"p_min_default":1e-11,"max_steps":10000,"rule_language":"extended",
+//                "seed":1}
+//               rule_language: "extended" (rulelab's) or "prada" (libPRADA's; engine/learn/rule_language.h);
+//               absent in what older versions stored, read as "extended"
 //   saved learner {"format":"rulelab-learner","version":1,"symbols":[...],"parameters":{...},
 //                "experiences":[experience...],"experiences_seen":N,"updates":N,"searches":N,
 //                "last_restart_size":N,"rules":[rule...],"rng":[w0,w1,w2,w3]}

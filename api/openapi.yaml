@@ -595,6 +595,15 @@ components:
         p_min: {type: number, exclusiveMinimum: true, minimum: 0, default: 1.0e-10}
         p_min_default: {type: number, exclusiveMinimum: true, minimum: 0, default: 1.0e-11}
         max_steps: {type: integer, minimum: 1, default: 10000}
+        rule_language:
+          type: string
+          enum: [extended, prada]
+          default: extended
+          description: >-
+            Which rules the search may propose. extended: rulelab's (a deictic reference may be
+            described by negated literals only; up to 16 variables). prada: exactly libPRADA's
+            candidate restrictions and its six variables, so libPRADA reads every rules file
+            learned under it. Requests stored before this member read as extended.
     WorldRequest:
       type: object
       required: [kind]
@@ -678,6 +687,20 @@ components:
         steps: {type: integer, minimum: 1, maximum: 1000, default: 100}
         seed: {type: integer, minimum: 0, default: 1}
         learner: {$ref: "#/components/schemas/LearnerParameters"}
+        held_out:
+          type: object
+          additionalProperties: false
+          required: [trajectories, steps]
+          description: >-
+            Held-out metrics: `trajectories` separate random trajectories of `steps` actions each
+            (sampled once from the experiment's seed, the same for every run and setting) judge
+            every setting's rules after every `every` steps and after the last: their mean
+            log-likelihood per held-out experience and, in a rules world, their variational
+            distance to the world's true next-state distribution. Absent: no held-out metrics.
+          properties:
+            trajectories: {type: integer, minimum: 1, maximum: 200}
+            steps: {type: integer, minimum: 1, maximum: 1000}
+            every: {type: integer, minimum: 1, maximum: 1000, default: 10}
     Experiment:
       type: object
       required: [id, created, status, runs_done, runs, request]
@@ -720,3 +743,12 @@ components:
                 sd_score: {type: number, nullable: true}
                 mean_experiences_stored: {type: number}
                 mean_rules: {type: number}
+                mean_held_out_log_likelihood:
+                  type: number
+                  nullable: true
+                  description: "only on the steps held-out metrics were measured (ExperimentRequest.held_out)"
+                mean_variational_distance:
+                  type: number
+                  minimum: 0
+                  maximum: 1
+                  description: "as mean_held_out_log_likelihood, and only in a rules world"

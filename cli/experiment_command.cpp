@@ -30,15 +30,19 @@ std::vector<std::string> SplitSettings(const std::string& list) {
 void PrintSummary(const ExperimentResult& r) {
   const auto summary = r.Summary();
   const size_t last = static_cast<size_t>(r.spec.steps) - 1;
-  std::printf("\n%-22s %14s %14s %14s %10s %8s\n", "setting", "ms/step (mean)", "ms at last", "score at last",
-              "stored", "rules");
+  const bool held_out = r.spec.held_out.trajectories > 0;
+  std::printf("\n%-22s %14s %14s %14s %10s %8s%s\n", "setting", "ms/step (mean)", "ms at last", "score at last",
+              "stored", "rules", held_out ? "   held-out LL      VD" : "");
   for (size_t s = 0; s < r.spec.settings.size(); ++s) {
     double total = 0;
     for (const auto& p : summary[s]) total += p.mean_seconds;
     const SummaryPoint& p = summary[s][last];
-    std::printf("%-22s %14.3f %14.3f %9.2f ±%5.2f %10.1f %8.1f\n", r.spec.settings[s].c_str(),
+    std::printf("%-22s %14.3f %14.3f %9.2f ±%5.2f %10.1f %8.1f", r.spec.settings[s].c_str(),
                 1e3 * total / static_cast<double>(summary[s].size()), 1e3 * p.mean_seconds, p.mean_score, p.sd_score,
                 p.mean_stored, p.mean_rules);
+    if (p.mean_held_out_log_likelihood) std::printf(" %13.4f", *p.mean_held_out_log_likelihood);
+    if (p.mean_variational_distance) std::printf(" %7.4f", *p.mean_variational_distance);
+    std::printf("\n");
   }
   std::printf("\n%d runs × %d steps × %zu settings in %.1f s\n", r.spec.runs, r.spec.steps, r.spec.settings.size(),
               r.seconds);
@@ -48,7 +52,7 @@ void PrintSummary(const ExperimentResult& r) {
 
 void AddExperimentCommand(CLI::App& app) {
   struct Options {
-    std::string world, settings = "all", out;
+    std::string world, settings = "all", out, language = "extended", held_out;
     ExperimentSpec spec;
   };
   auto opt = std::make_shared<Options>();
@@ -65,9 +69,29 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_option("--p-min-default", opt->spec.learner.score.p_min_default, "noise likelihood of the default rule")
       ->capture_default_str();
   cmd->add_flag("!--unweighted", opt->spec.learner.weighted, "drop duplicates instead of counting them (the thesis)");
+  cmd->add_option("--rule-language", opt->language,
+                  "rules the search may propose: extended (rulelab's) or prada (exactly libPRADA's, which it reads)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"extended", "prada"}));
+  cmd->add_option("--held-out", opt->held_out,
+                  "TxS: judge the rules on S random steps of T separate trajectories (held-out log-likelihood; "
+                  "in a rules world also the variational distance to its true dynamics)");
+  cmd->add_option("--held-out-every", opt->spec.held_out.every, "judge after every this many steps, and the last")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
   cmd->add_option("--out", opt->out, "directory for steps.csv and summary.json")->required();
   cmd->callback([opt]() {
     opt->spec.settings = SplitSettings(opt->settings);
+    opt->spec.learner.operators.language = *learn::ParseRuleLanguage(opt->language);
+    if (!opt->held_out.empty()) {
+      int t = 0, s = 0;
+      char x = 0, extra = 0;
+      if (std::sscanf(opt->held_out.c_str(), "%d%c%d%c", &t, &x, &s, &extra) != 3 || x != 'x' || t < 1 || s < 1) {
+        throw Exit{kExitBadInput, "--held-out: expected TxS with positive T and S (e.g. 20x25), not '" + opt->held_out + "'"};
+      }
+      opt->spec.held_out.trajectories = t;
+      opt->spec.held_out.steps = s;
+    }
     OrExit(ValidateSpec(opt->spec));
     const WorldFactory factory = OrExit(MakeWorldFactory(OrExit(api::ParseWorldSpec(opt->world))));
     std::error_code ec;

@@ -5,6 +5,10 @@
 #include <mutex>
 #include <thread>
 
+#include "engine/learn/metrics.h"
+#include "engine/world/held_out.h"
+#include "engine/world/rules_world.h"
+
 namespace rulelab {
 
 uint64_t RunSeed(uint64_t seed, int run) {
@@ -29,14 +33,47 @@ Status ValidateSpec(const ExperimentSpec& spec) {
   if (spec.runs < 1) return Error::InvalidArgument("runs must be at least 1", "runs");
   if (spec.steps < 1) return Error::InvalidArgument("steps must be at least 1", "steps");
   if (spec.jobs < 1) return Error::InvalidArgument("jobs must be at least 1", "jobs");
+  const HeldOutSpec& h = spec.held_out;
+  if (h.trajectories < 0) return Error::InvalidArgument("held_out.trajectories must not be negative", "held_out.trajectories");
+  if (h.trajectories > 0 && h.steps < 1) return Error::InvalidArgument("held_out.steps must be at least 1", "held_out.steps");
+  if (h.every < 1) return Error::InvalidArgument("held_out.every must be at least 1", "held_out.every");
   return Status::Ok();
+}
+
+bool MeasuresHeldOut(const ExperimentSpec& spec, int step) {
+  return spec.held_out.trajectories > 0 && (step % spec.held_out.every == 0 || step == spec.steps);
 }
 
 namespace {
 
 // One run: its trajectory, then every setting learning along it.
+// The held-out experiences and their judge, made once per experiment. The world they came
+// from is kept: the metrics refer to its vocabulary.
+struct HeldOut {
+  std::unique_ptr<World> world;
+  std::optional<learn::HeldOutMetrics> metrics;
+};
+
+Result<HeldOut> MakeHeldOut(const ExperimentSpec& spec, const WorldFactory& make_world) {
+  HeldOut h;
+  if (spec.held_out.trajectories == 0) return h;
+  RULELAB_ASSIGN_OR_RETURN(
+      const std::vector<Experience> experiences,
+      SampleHeldOut(make_world, spec.held_out.trajectories, spec.held_out.steps, spec.seed));
+  RULELAB_ASSIGN_OR_RETURN(h.world, make_world());
+  learn::TrueDistribution truth;
+  // Only a rules world knows its true next-state distribution.
+  if (const auto* rules = dynamic_cast<const RulesWorld*>(h.world.get())) {
+    truth = [rules](const State& pre, const GroundAtom& action) { return rules->Distribution(pre, action); };
+  }
+  RULELAB_ASSIGN_OR_RETURN(learn::HeldOutMetrics m,
+                           learn::HeldOutMetrics::Make(h.world->vocabulary(), experiences, truth, spec.learner.score));
+  h.metrics = std::move(m);
+  return h;
+}
+
 Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFactory& make_world, int run,
-                                       const std::atomic<bool>* cancel) {
+                                       const learn::HeldOutMetrics* held_out, const std::atomic<bool>* cancel) {
   RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<World> world, make_world());
   Rng rng(RunSeed(spec.seed, run));
   std::vector<Experience> trajectory;
@@ -68,6 +105,11 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
                          .experiences_seen = report->experiences_seen,
                          .experiences_stored = report->experiences_stored,
                          .rules = report->rules.rules.size()});
+      if (held_out && MeasuresHeldOut(spec, t + 1)) {
+        const learn::LearningMetrics m = held_out->Evaluate(report->rules);
+        records.back().held_out_log_likelihood = m.held_out_log_likelihood;
+        records.back().variational_distance = m.variational_distance;
+      }
     }
   }
   return records;
@@ -79,6 +121,8 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
                                        ExperimentProgress* progress) {
   RULELAB_RETURN_IF_ERROR(ValidateSpec(spec));
   const auto t0 = std::chrono::steady_clock::now();
+  RULELAB_ASSIGN_OR_RETURN(const HeldOut held_out, MakeHeldOut(spec, make_world));
+  const learn::HeldOutMetrics* metrics = held_out.metrics ? &*held_out.metrics : nullptr;
   ExperimentResult result;
   result.spec = spec;
   std::vector<std::vector<StepRecord>> per_run(static_cast<size_t>(spec.runs));
@@ -94,7 +138,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         std::lock_guard<std::mutex> lock(error_mutex);
         if (error) return;
       }
-      auto records = RunOne(spec, make_world, run, cancel);
+      auto records = RunOne(spec, make_world, run, metrics, cancel);
       if (!records.ok()) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = records.error();
@@ -131,6 +175,7 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
   const size_t steps = static_cast<size_t>(spec.steps);
   struct Acc {
     double n = 0, sec = 0, sec2 = 0, score = 0, score2 = 0, stored = 0, rules = 0;
+    double n_ll = 0, ll = 0, n_vd = 0, vd = 0;
   };
   std::vector<std::vector<Acc>> acc(settings, std::vector<Acc>(steps));
   for (const StepRecord& r : records) {
@@ -142,6 +187,8 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
     a.score2 += r.score * r.score;
     a.stored += static_cast<double>(r.experiences_stored);
     a.rules += static_cast<double>(r.rules);
+    if (r.held_out_log_likelihood) a.n_ll += 1, a.ll += *r.held_out_log_likelihood;
+    if (r.variational_distance) a.n_vd += 1, a.vd += *r.variational_distance;
   }
   auto sd = [](double sum, double sum2, double n) {
     if (n < 2) return 0.0;
@@ -160,18 +207,28 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
       p.sd_score = sd(a.score, a.score2, a.n);
       p.mean_stored = a.stored / a.n;
       p.mean_rules = a.rules / a.n;
+      if (a.n_ll > 0) p.mean_held_out_log_likelihood = a.ll / a.n_ll;
+      if (a.n_vd > 0) p.mean_variational_distance = a.vd / a.n_vd;
     }
   }
   return out;
 }
 
 std::string StepsCsv(const ExperimentResult& r) {
-  std::string out = "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules\n";
-  char buf[256];
+  std::string out =
+      "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,held_out_log_likelihood,"
+      "variational_distance\n";
+  char buf[320];
+  auto optional = [](const std::optional<double>& x) {
+    char b[32] = "";
+    if (x) std::snprintf(b, sizeof b, "%.17g", *x);
+    return std::string(b);
+  };
   for (const StepRecord& s : r.records) {
-    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.9g,%.17g,%llu,%zu,%zu\n", r.spec.settings[static_cast<size_t>(s.setting)].c_str(),
-                  s.run, s.step, s.seconds, s.score, static_cast<unsigned long long>(s.experiences_seen),
-                  s.experiences_stored, s.rules);
+    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.9g,%.17g,%llu,%zu,%zu,%s,%s\n",
+                  r.spec.settings[static_cast<size_t>(s.setting)].c_str(), s.run, s.step, s.seconds, s.score,
+                  static_cast<unsigned long long>(s.experiences_seen), s.experiences_stored, s.rules,
+                  optional(s.held_out_log_likelihood).c_str(), optional(s.variational_distance).c_str());
     out += buf;
   }
   return out;

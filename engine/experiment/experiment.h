@@ -2,11 +2,18 @@
 // every setting learning after every step; learning time and score per step, mean and
 // standard deviation over runs. The runs' trajectories are generated once and fed to every
 // setting, so the comparison is paired.
+//
+// Held-out metrics (engine/learn/metrics.h), when asked for: experiences of separate
+// trajectories, sampled once per experiment from the experiment's seed (HeldOutSeed, apart
+// from every run's stream) and the same for every run and setting, judge each setting's rules
+// every few steps by their held-out log-likelihood and, in a rules world, by their
+// variational distance to the world's true next-state distribution.
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +22,13 @@
 
 namespace rulelab {
 
+// Which held-out experiences judge the rules, and when.
+struct HeldOutSpec {
+  int trajectories = 0;  // separate trajectories from the initial state (0: no held-out metrics)
+  int steps = 0;         // random actions in each
+  int every = 10;        // judge after every this many learning steps, and after the last
+};
+
 struct ExperimentSpec {
   std::vector<std::string> settings = learn::AllSettingNames();
   int runs = 50;
@@ -22,6 +36,7 @@ struct ExperimentSpec {
   uint64_t seed = 1;
   int jobs = 1;                           // runs learned in parallel
   learn::LearnerParameters learner;       // mode and reduction are set per setting
+  HeldOutSpec held_out;
 };
 
 // One learning step of one setting in one run.
@@ -34,12 +49,18 @@ struct StepRecord {
   uint64_t experiences_seen = 0;
   size_t experiences_stored = 0;
   size_t rules = 0;     // without the default rule
+  // Held-out metrics after this step, on the steps they are measured (HeldOutSpec::every);
+  // the distance only in a rules world.
+  std::optional<double> held_out_log_likelihood{};  // mean per held-out experience
+  std::optional<double> variational_distance{};
 };
 
 struct SummaryPoint {
   double mean_seconds = 0, sd_seconds = 0;
   double mean_score = 0, sd_score = 0;
   double mean_stored = 0, mean_rules = 0;
+  // Over the runs that measured them at this step (none: unset).
+  std::optional<double> mean_held_out_log_likelihood, mean_variational_distance;
 };
 
 struct ExperimentResult {
@@ -62,6 +83,9 @@ struct ExperimentProgress {
 // The seed of run r's trajectory (and of its learners): a mix of the experiment's seed and r.
 uint64_t RunSeed(uint64_t seed, int run);
 
+// Whether held-out metrics are measured after `step` (1-based).
+bool MeasuresHeldOut(const ExperimentSpec& spec, int step);
+
 // Validates the spec (known settings, positive sizes) before running.
 Status ValidateSpec(const ExperimentSpec& spec);
 
@@ -70,7 +94,8 @@ Status ValidateSpec(const ExperimentSpec& spec);
 Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFactory& make_world,
                                        ExperimentProgress* progress);
 
-// steps.csv: setting,run,step,seconds,score,experiences_seen,experiences_stored,rules
+// steps.csv: setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,
+//            held_out_log_likelihood,variational_distance (the last two empty where not measured)
 std::string StepsCsv(const ExperimentResult& r);
 
 }  // namespace rulelab

@@ -34,6 +34,13 @@ TEST(SessionRequestTest, UnknownMembersAreRejectedWithTheirName) {
   ExpectRejected(SessionRequestFromJson(Json::parse(R"({"learner":{"speed":9}})")), "learner.speed",
                  "unknown member 'speed'");
   ExpectRejected(SessionRequestFromJson(Json::parse(R"({"learner":{"seed":9}})")), "learner.seed", "top level");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"learner":{"rule_language":"libprada"}})")),
+                 "learner.rule_language", "\"extended\" or \"prada\"");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"learner":{"rule_language":1}})")), "learner.rule_language",
+                 "\"extended\" or \"prada\"");
+  // Uploaded rules declare no noise rules: "world" noise has nothing to apply.
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"world":{"kind":"rules","symbols":"s","rules":"r","state":"x","noise":"world"}})")),
+                 "world.noise", "\"flip\" or \"none\"");
   ExpectRejected(SessionRequestFromJson(Json::parse(R"({"world":{"kind":"moon"}})")), "world.kind", "moon");
   ExpectRejected(SessionRequestFromJson(Json::parse(R"({"seed":-1})")), "seed", "non-negative");
   ExpectRejected(SessionRequestFromBody("{"), "", "body: not valid JSON");
@@ -44,10 +51,11 @@ TEST(SessionRequestTest, TheEmptyBodyIsTheDefaultsAndRequestsRoundTrip) {
   ASSERT_OK_AND_ASSIGN(SessionRequest defaults, SessionRequestFromBody(""));
   EXPECT_EQ(ToJson(defaults), Json::parse(R"({"world":{"kind":"desk","scenario":"thesis"},"seed":1,
       "learner":{"mode":"incremental","reduction":"exact","weighted":true,"alpha":0.5,"p_min":1e-10,
-                 "p_min_default":1e-11,"max_steps":10000}})"));
+                 "p_min_default":1e-11,"max_steps":10000,"rule_language":"extended"}})"));
   for (const char* text : {
            R"({})",
            R"({"world":{"kind":"desk","scenario":"tower"},"seed":7,"name":"t","learner":{"mode":"batch","alpha":0.25}})",
+           R"({"learner":{"rule_language":"prada"}})",
            R"({"world":{"kind":"rules","name":"slippery","noise":"none"}})",
            R"({"world":{"kind":"rules","symbols":"s","rules":"r","state":"x"}})",
            R"({"world":{"kind":"data","symbols":"s","experiences":"e"}})",
@@ -93,13 +101,37 @@ TEST(ExperimentRequestTest, StrictMembersAndANormalisedRoundTrip) {
   ExpectRejected(ExperimentRequestFromBody(R"({"learner":{"x":2}})"), "learner.x", "unknown member");
   ExpectRejected(ExperimentRequestFromBody(R"({"world":{"kind":"desk","x":2}})"), "world.x", "unknown member");
   ExpectRejected(ExperimentRequestFromBody("[]"), "", "body: expected an object");
+  ExpectRejected(ExperimentRequestFromBody(R"({"learner":{"rule_language":"x"}})"), "learner.rule_language", "prada");
+  ExpectRejected(ExperimentRequestFromBody(R"({"held_out":5})"), "held_out", "expected an object");
+  ExpectRejected(ExperimentRequestFromBody(R"({"held_out":{"steps":5}})"), "held_out.trajectories", "");
+  ExpectRejected(ExperimentRequestFromBody(R"({"held_out":{"trajectories":0,"steps":5}})"), "held_out.trajectories",
+                 "[1, 200]");
+  ExpectRejected(ExperimentRequestFromBody(R"({"held_out":{"trajectories":2,"steps":1001}})"), "held_out.steps",
+                 "[1, 1000]");
+  ExpectRejected(ExperimentRequestFromBody(R"({"held_out":{"trajectories":2,"steps":5,"every":0}})"),
+                 "held_out.every", "[1, 1000]");
+  ExpectRejected(ExperimentRequestFromBody(R"({"held_out":{"trajectories":2,"steps":5,"often":1}})"),
+                 "held_out.often", "unknown member");
+
+  // Rule language and held-out metrics are stored with the request and give the spec.
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest measured, ExperimentRequestFromBody(
+      R"({"learner":{"rule_language":"prada"},"held_out":{"trajectories":3,"steps":7}})"));
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest measured_again, ExperimentRequestFromBody(ExperimentRequestText(measured)));
+  EXPECT_EQ(ToJson(measured_again)["held_out"], Json::parse(R"({"trajectories":3,"steps":7,"every":10})"));
+  EXPECT_EQ(ToJson(measured_again)["learner"]["rule_language"], "prada");
+  const ExperimentSpec measured_spec = ToExperimentSpec(measured_again);
+  EXPECT_EQ(measured_spec.learner.operators.language, learn::RuleLanguage::kPrada);
+  EXPECT_EQ(measured_spec.held_out.trajectories, 3);
+  EXPECT_EQ(measured_spec.held_out.steps, 7);
+  EXPECT_EQ(measured_spec.held_out.every, 10);
 
   ASSERT_OK_AND_ASSIGN(ExperimentRequest r, ExperimentRequestFromBody(R"({"world":{"kind":"rules","name":"slippery"},
       "settings":["batch","incremental+exact"],"runs":16,"steps":100,"seed":5,"learner":{"alpha":0.7}})"));
   const Json normalised = ToJson(r);
   EXPECT_EQ(normalised, Json::parse(R"({"world":{"kind":"rules","name":"slippery","noise":"flip"},
       "settings":["batch","incremental+exact"],"runs":16,"steps":100,"seed":5,
-      "learner":{"alpha":0.7,"max_steps":10000,"p_min":1e-10,"p_min_default":1e-11,"weighted":true}})"));
+      "learner":{"alpha":0.7,"max_steps":10000,"p_min":1e-10,"p_min_default":1e-11,"weighted":true,
+                 "rule_language":"extended"}})"));
   ASSERT_OK_AND_ASSIGN(ExperimentRequest again, ExperimentRequestFromBody(ExperimentRequestText(r)));
   EXPECT_EQ(ToJson(again), normalised);
   const ExperimentSpec spec = ToExperimentSpec(again);
@@ -108,6 +140,7 @@ TEST(ExperimentRequestTest, StrictMembersAndANormalisedRoundTrip) {
   EXPECT_EQ(spec.steps, 100);
   EXPECT_EQ(spec.seed, 5u);
   EXPECT_EQ(spec.learner.score.alpha, 0.7);
+  EXPECT_EQ(spec.held_out.trajectories, 0);  // none unless asked for
   ASSERT_OK_AND_ASSIGN(ExperimentRequest all, ExperimentRequestFromBody(R"({"settings":"all"})"));
   EXPECT_EQ(all.settings, learn::AllSettingNames());
 }

@@ -82,6 +82,14 @@ rulelab_cli_test(NAME export_slippery_ppddl EXIT 0
        --state ${worlds}/slippery/state.dat --goal "on(12 14) -inhand(13)" --goal-reward 1 --noise-as deadend
        --out ${CMAKE_CURRENT_BINARY_DIR}/ppddl_export)
 set_tests_properties(cli.export_slippery_ppddl PROPERTIES FIXTURES_SETUP ppddl_export)
+# Held-out metrics in the summary table (a rules world: the distance too), in the prada language.
+rulelab_cli_test(NAME experiment_held_out EXIT 0
+  MATCH "held-out LL +VD\n+batch +[0-9.]+ +[0-9.]+ +-[0-9.]+ ±[ 0-9.]+ +[0-9.]+ +[0-9.]+ +-[0-9.]+ +0\\.[0-9]+\n"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --settings batch --runs 1 --steps 6
+       --held-out 2x5 --held-out-every 3 --rule-language prada --out ${CMAKE_CURRENT_BINARY_DIR}/exp_held_out)
+rulelab_cli_test(NAME experiment_bad_held_out EXIT 2 STREAM stderr
+  MATCH "--held-out: expected TxS"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --held-out 20 --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
 rulelab_cli_test(NAME experiment_exported_ppddl EXIT 0
   MATCH "incremental .*2 runs [^0-9]+ 30 steps [^0-9]+ 1 settings"
   ARGS experiment --world ppddl:${CMAKE_CURRENT_BINARY_DIR}/ppddl_export/domain.pddl,${CMAKE_CURRENT_BINARY_DIR}/ppddl_export/problem.pddl

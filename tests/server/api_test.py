@@ -200,6 +200,30 @@ class SessionTest(ServerTest):
         self.assertEqual(err["error"]["field"], "count")
         self.expect_error("POST", f"/api/v1/sessions/{sid}/steps", 422, body={"action": "grab(65)"}, field="action")
 
+    def test_sessions_learn_in_their_rule_language_and_keep_it(self):
+        data = {"kind": "data", "symbols": read_file("data", "libprada", "desktop", "symbols.dat"),
+                "experiences": read_file("data", "libprada", "desktop", "data.dat")}
+        scores = {}
+        for language in ("prada", "extended"):
+            sid = self.create({"world": data, "learner": {"mode": "batch", "reduction": "none", "rule_language": language}})
+            self.server.wait_job(self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 29},
+                                                  expect=202)[1]["job"]["id"])
+            _, s = self.server.json("GET", f"/api/v1/sessions/{sid}", expect=200)
+            self.assertEqual(s["config"]["learner"]["rule_language"], language)
+            # The same rules as the command line learns in that language.
+            out = subprocess.run([RULELAB, "learn", "--symbols", os.path.join(SOURCE, "data/libprada/desktop/symbols.dat"),
+                                  "--data", os.path.join(SOURCE, "data/libprada/desktop/data.dat"), "--seed", "1",
+                                  "--rule-language", language, "--json"], capture_output=True, text=True, check=True).stdout
+            self.assertEqual(s["last_step"]["score"], json.loads(out)["score"])
+            scores[language] = (sid, s["last_step"]["score"])
+        self.assertNotEqual(scores["prada"][1], scores["extended"][1])  # else this tests nothing
+        self.server.restart()
+        _, s = self.server.json("GET", f"/api/v1/sessions/{scores['prada'][0]}", expect=200)
+        self.assertEqual(s["config"]["learner"]["rule_language"], "prada")
+        self.assertEqual(s["last_step"]["score"], scores["prada"][1])
+        self.expect_error("POST", "/api/v1/sessions", 400, body={"learner": {"rule_language": "libprada"}},
+                          field="learner.rule_language")
+
     def test_inline_rules_worlds(self):
         w = {"kind": "rules", "symbols": read_file("data", "worlds", "slippery", "symbols.dat"),
              "rules": read_file("data", "worlds", "slippery", "rules.dat"),
@@ -462,12 +486,54 @@ class ExperimentTest(ServerTest):
         self.assertEqual(len(summary["summary"]["batch"]), 10)
         status, _, csv = self.server.request("GET", f"/api/v1/experiments/{eid}?format=csv")
         lines = csv.decode().strip().splitlines()
-        self.assertEqual(lines[0], "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules")
+        self.assertEqual(lines[0], "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,"
+                                   "held_out_log_likelihood,variational_distance")
+        self.assertTrue(lines[1].endswith(",,"), lines[1])  # no held-out metrics unless asked for
+        self.assertNotIn("mean_variational_distance", summary["summary"]["batch"][-1])
         self.assertEqual(len(lines), 1 + 6 * 2 * 10)
         _, listing = self.server.json("GET", "/api/v1/experiments", expect=200)
         CONTRACT.validate("GET", "/api/v1/experiments", 200, listing)
         status, _, _ = self.server.request("DELETE", f"/api/v1/experiments/{eid}")
         self.assertEqual(status, 204)
+
+    def test_rule_language_and_held_out_metrics(self):
+        body = {"world": {"kind": "rules", "name": "slippery"}, "settings": ["batch", "incremental+exact"],
+                "runs": 2, "steps": 10, "seed": 3, "learner": {"rule_language": "prada"},
+                "held_out": {"trajectories": 2, "steps": 10, "every": 4}}
+        _, started = self.server.json("POST", "/api/v1/experiments", body, expect=202)
+        CONTRACT.validate("POST", "/api/v1/experiments", 202, started)
+        request = started["experiment"]["request"]
+        self.assertEqual(request["learner"]["rule_language"], "prada")
+        self.assertEqual(request["held_out"], {"trajectories": 2, "steps": 10, "every": 4})
+        eid = started["experiment"]["id"]
+        deadline = time.time() + 120
+        while time.time() < deadline:
+            _, e = self.server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+            if e["experiment"]["status"] != "running":
+                break
+            time.sleep(0.1)
+        CONTRACT.validate("GET", "/api/v1/experiments/{id}", 200, e)
+        self.assertEqual(e["experiment"]["status"], "done")
+        points = e["experiment"]["summary"]["summary"]["batch"]
+        # Measured after steps 4, 8 and the last, 10; a distance, as a rules world knows its truth.
+        measured = [p["step"] for p in points if "mean_variational_distance" in p]
+        self.assertEqual(measured, [4, 8, 10])
+        self.assertEqual([p["step"] for p in points if "mean_held_out_log_likelihood" in p], [4, 8, 10])
+        for p in points:
+            if "mean_variational_distance" in p:
+                self.assertTrue(0 <= p["mean_variational_distance"] <= 1, p)
+                self.assertLess(p["mean_held_out_log_likelihood"], 0, p)
+        _, _, csv = self.server.request("GET", f"/api/v1/experiments/{eid}?format=csv")
+        rows = [line.split(",") for line in csv.decode().strip().splitlines()]
+        header = rows[0]
+        vd = header.index("variational_distance")
+        by_step = {(r[0], r[1], int(r[2])): r for r in rows[1:]}
+        self.assertEqual(by_step[("batch", "0", 3)][vd], "")
+        self.assertNotEqual(by_step[("batch", "0", 4)][vd], "")
+        self.expect_error("POST", "/api/v1/experiments", 400, body={"learner": {"rule_language": "libprada"}},
+                          field="learner.rule_language")
+        self.expect_error("POST", "/api/v1/experiments", 400, body={"held_out": {"trajectories": 0, "steps": 5}},
+                          field="held_out.trajectories")
 
     def test_cancel_and_bad_requests(self):
         body = {"world": {"kind": "rules", "name": "slippery"}, "runs": 200, "steps": 1000}

@@ -1,21 +1,31 @@
 // Experiment results do not depend on how many runs are learned in parallel (--jobs), nor on
-// the learners' own threads: every record but the timing is the same.
+// the learners' own threads: every record but the timing is the same. The held-out metrics
+// of a step are those of the rules a learner fed the same trajectory has after that step.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "engine/experiment/experiment.h"
+#include "engine/learn/metrics.h"
+#include "engine/world/held_out.h"
 #include "engine/world/rules_world.h"
 #include "test_support.h"
 
 namespace rulelab {
 namespace {
 
-TEST(Experiment, ResultsDoNotDependOnJobsOrThreads) {
+WorldFactory SlipperyFactory() {
   const std::string dir = std::string(RULELAB_SOURCE_DIR) + "/data/worlds/slippery/";
-  ASSERT_OK_AND_ASSIGN(RulesWorldDescription d, LoadRulesWorld(dir + "symbols.dat", dir + "rules.dat", dir + "state.dat"));
-  auto shared = std::make_shared<const RulesWorldDescription>(d);
-  const WorldFactory factory = [shared]() -> Result<std::unique_ptr<World>> {
+  auto d = LoadRulesWorld(dir + "symbols.dat", dir + "rules.dat", dir + "state.dat");
+  EXPECT_TRUE(d.ok());
+  auto shared = std::make_shared<const RulesWorldDescription>(std::move(d).value());
+  return [shared]() -> Result<std::unique_ptr<World>> {
     return std::unique_ptr<World>(std::make_unique<RulesWorld>(*shared));
   };
+}
+
+TEST(Experiment, ResultsDoNotDependOnJobsOrThreads) {
+  const WorldFactory factory = SlipperyFactory();
   auto run = [&](int jobs, int threads) {
     ExperimentSpec spec;
     spec.settings = {"batch", "incremental", "incremental+abstract"};
@@ -24,6 +34,7 @@ TEST(Experiment, ResultsDoNotDependOnJobsOrThreads) {
     spec.seed = 3;
     spec.jobs = jobs;
     spec.learner.multistart.threads = threads;
+    spec.held_out = {.trajectories = 2, .steps = 10, .every = 10};
     auto r = RunExperiment(spec, factory, nullptr);
     EXPECT_TRUE(r.ok());
     return r.ok() ? r.value().records : std::vector<StepRecord>{};
@@ -41,8 +52,77 @@ TEST(Experiment, ResultsDoNotDependOnJobsOrThreads) {
       EXPECT_EQ(a.experiences_seen, b.experiences_seen);
       EXPECT_EQ(a.experiences_stored, b.experiences_stored);
       EXPECT_EQ(a.rules, b.rules);
+      EXPECT_EQ(a.held_out_log_likelihood, b.held_out_log_likelihood);
+      EXPECT_EQ(a.variational_distance, b.variational_distance);
     }
   }
+}
+
+TEST(Experiment, HeldOutMetricsOnTheirStepsAreThoseOfTheLearnedRules) {
+  const WorldFactory factory = SlipperyFactory();
+  ExperimentSpec spec;
+  spec.settings = {"batch"};
+  spec.runs = 1;
+  spec.steps = 25;
+  spec.seed = 4;
+  spec.held_out = {.trajectories = 3, .steps = 20, .every = 10};
+  ASSERT_OK_AND_ASSIGN(const ExperimentResult result, RunExperiment(spec, factory, nullptr));
+  ASSERT_EQ(result.records.size(), 25u);
+
+  // Independently: the held-out experiences, the run's trajectory, and a batch learner on it.
+  ASSERT_OK_AND_ASSIGN(const std::vector<Experience> held_out, SampleHeldOut(factory, 3, 20, spec.seed));
+  ASSERT_OK_AND_ASSIGN(std::unique_ptr<World> world, factory());
+  const auto* rules_world = dynamic_cast<const RulesWorld*>(world.get());
+  ASSERT_NE(rules_world, nullptr);
+  ASSERT_OK_AND_ASSIGN(
+      const learn::HeldOutMetrics metrics,
+      learn::HeldOutMetrics::Make(world->vocabulary(), held_out,
+                                  [&](const State& s, const GroundAtom& a) { return rules_world->Distribution(s, a); },
+                                  spec.learner.score));
+  ASSERT_OK_AND_ASSIGN(std::unique_ptr<World> acting, factory());
+  Rng rng(RunSeed(spec.seed, 0));
+  learn::LearnerParameters p = spec.learner;
+  p.seed = RunSeed(spec.seed, 0);
+  learn::Learner learner(acting->vocabulary(), p);
+  std::vector<double> distances;
+  for (int step = 1; step <= spec.steps; ++step) {
+    ASSERT_OK_AND_ASSIGN(const Experience e, acting->Step(acting->RandomAction(rng), rng));
+    ASSERT_OK_AND_ASSIGN(const learn::LearnReport report, learner.Update(e));
+    const StepRecord& r = result.records[static_cast<size_t>(step - 1)];
+    ASSERT_EQ(r.score, report.score) << "step " << step;  // the same trajectory and learner
+    const bool measured = step == 10 || step == 20 || step == 25;
+    ASSERT_EQ(r.held_out_log_likelihood.has_value(), measured) << "step " << step;
+    ASSERT_EQ(r.variational_distance.has_value(), measured) << "step " << step;
+    if (!measured) continue;
+    const learn::LearningMetrics m = metrics.Evaluate(report.rules);
+    EXPECT_EQ(*r.held_out_log_likelihood, m.held_out_log_likelihood) << "step " << step;
+    EXPECT_EQ(*r.variational_distance, *m.variational_distance) << "step " << step;
+    EXPECT_GE(*r.variational_distance, 0.0);
+    EXPECT_LE(*r.variational_distance, 1.0);
+    EXPECT_TRUE(std::isfinite(*r.held_out_log_likelihood));
+    distances.push_back(*r.variational_distance);
+  }
+  // The CSV carries them, empty where not measured.
+  const std::string csv = StepsCsv(result);
+  EXPECT_NE(csv.find(",held_out_log_likelihood,variational_distance\n"), std::string::npos);
+  EXPECT_NE(csv.find("batch,0,1,"), std::string::npos);
+  const size_t first = csv.find("batch,0,1,");
+  EXPECT_EQ(csv.substr(csv.find('\n', first) - 2, 2), ",,") << csv.substr(first, 120);
+  // The summary's means on the measured steps only.
+  const auto summary = result.Summary();
+  EXPECT_FALSE(summary[0][0].mean_variational_distance.has_value());
+  ASSERT_TRUE(summary[0][24].mean_variational_distance.has_value());
+  EXPECT_EQ(*summary[0][24].mean_variational_distance, distances.back());
+}
+
+TEST(Experiment, HeldOutSpecIsChecked) {
+  ExperimentSpec spec;
+  spec.held_out = {.trajectories = 2, .steps = 0, .every = 10};
+  EXPECT_EQ(ValidateSpec(spec).error().field(), "held_out.steps");
+  spec.held_out = {.trajectories = 2, .steps = 5, .every = 0};
+  EXPECT_EQ(ValidateSpec(spec).error().field(), "held_out.every");
+  spec.held_out = {.trajectories = -1, .steps = 5, .every = 1};
+  EXPECT_EQ(ValidateSpec(spec).error().field(), "held_out.trajectories");
 }
 
 }  // namespace
