@@ -10,8 +10,9 @@
 // Experiences: random actions in episodes of 50 from the initial state.
 // Prints one CSV line:
 //   setting,objects,experiences,symbols,stored,rules,score,seconds,median_update_ms,p90_update_ms,
-//   last_tenth_update_ms,peak_rss_mb
+//   last_tenth_update_ms,peak_rss_mb,cpu_seconds
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,6 +33,14 @@ double PeakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// CPU time of the whole process, every thread's (the multi-start search's too): on a loaded
+// machine the honest measure of work, where wall time also counts waiting for a core.
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double Percentile(std::vector<double> v, double q) {
@@ -106,6 +115,7 @@ int main(int argc, char** argv) {
   learn::Learner learner(*d.value().vocabulary, p);
   std::vector<double> updates;
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = ProcessCpuSeconds();
   if (p.mode == learn::LearningMode::kBatch) {
     if (!learner.Fit(trajectory).ok()) return 1;
   } else {
@@ -117,10 +127,11 @@ int main(int argc, char** argv) {
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu_seconds = ProcessCpuSeconds() - cpu0;
   std::vector<double> last(updates.end() - static_cast<long>(updates.size() / 10), updates.end());
-  std::printf("%s,%d,%ld,%d,%zu,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,%.1f\n", setting.c_str(), objects, experiences, symbols,
-              learner.experiences_stored(), learner.rules().rules.size(), learner.score(), seconds,
-              Percentile(updates, 0.5), Percentile(updates, 0.9), Percentile(last, 0.5), PeakRssMb());
+  std::printf("%s,%d,%ld,%d,%zu,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,%.1f,%.4f\n", setting.c_str(), objects, experiences,
+              symbols, learner.experiences_stored(), learner.rules().rules.size(), learner.score(), seconds,
+              Percentile(updates, 0.5), Percentile(updates, 0.9), Percentile(last, 0.5), PeakRssMb(), cpu_seconds);
   if (std::getenv("LEARN_SCALING_RULES")) std::printf("%s\n", FormatRuleSet(*d.value().vocabulary, learner.rules()).c_str());
   return 0;
 }

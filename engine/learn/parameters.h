@@ -68,7 +68,8 @@ struct MultiStartParameters {
 struct IncrementalParameters {
   int full_search_interval = 10;  // focused searches between searches of every rule
   bool restart_on_doubling = true;  // also search from scratch when the experiences seen grow
-  double restart_growth = 2.0;      // ... by this factor (2: when they double)
+  double restart_growth = 1.5;      // ... by this factor (2: when they double; 1.5 closes the gap
+                                    // to batch, docs/benchmarks.md)
   size_t min_restart_size = 16;     // ... from this many on
 };
 

@@ -378,15 +378,17 @@ class PersistenceTest(unittest.TestCase):
             expected = self.reads(straight, sid)
         finally:
             straight.stop()
-        # ... equal 50 steps, kill -9, restart, 50 more.
+        # ... equal 63 steps, kill -9, restart, 37 more. 63 lies between two learner snapshots
+        # (every 25 steps, server/options.h): the restart must replay steps 51-63 onto the
+        # snapshot of step 50.
         server = Server()
         try:
             sid = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)[1]["id"]
-            self.run_steps(server, sid, 50)
+            self.run_steps(server, sid, 63)
             server.kill()
             server.restart()
-            self.assertEqual(len(self.history(server, sid)), 50)
-            self.run_steps(server, sid, 50)
+            self.assertEqual(len(self.history(server, sid)), 63)
+            self.run_steps(server, sid, 37)
             self.assertEqual(self.reads(server, sid), expected)
         finally:
             server.stop()
