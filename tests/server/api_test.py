@@ -469,12 +469,9 @@ class EventTest(ServerTest):
 
 
 class ExperimentTest(ServerTest):
-    def test_a_small_experiment_runs_and_reports(self):
-        body = {"world": {"kind": "rules", "name": "slippery"}, "settings": "all", "runs": 2, "steps": 10, "seed": 3}
-        _, started = self.server.json("POST", "/api/v1/experiments", body, expect=202)
-        CONTRACT.validate("POST", "/api/v1/experiments", 202, started)
-        eid = started["experiment"]["id"]
-        deadline = time.time() + 120
+    def wait_done(self, eid, timeout=120):
+        """The experiment once it has stopped running, checked against the contract; it must be done."""
+        deadline = time.time() + timeout
         while time.time() < deadline:
             _, e = self.server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
             if e["experiment"]["status"] != "running":
@@ -482,6 +479,14 @@ class ExperimentTest(ServerTest):
             time.sleep(0.1)
         CONTRACT.validate("GET", "/api/v1/experiments/{id}", 200, e)
         self.assertEqual(e["experiment"]["status"], "done")
+        return e
+
+    def test_a_small_experiment_runs_and_reports(self):
+        body = {"world": {"kind": "rules", "name": "slippery"}, "settings": "all", "runs": 2, "steps": 10, "seed": 3}
+        _, started = self.server.json("POST", "/api/v1/experiments", body, expect=202)
+        CONTRACT.validate("POST", "/api/v1/experiments", 202, started)
+        eid = started["experiment"]["id"]
+        e = self.wait_done(eid)
         summary = e["experiment"]["summary"]
         self.assertEqual(sorted(summary["summary"]), sorted(["batch", "incremental", "batch+exact", "batch+abstract",
                                                               "incremental+exact", "incremental+abstract"]))
@@ -508,14 +513,7 @@ class ExperimentTest(ServerTest):
         self.assertEqual(request["learner"]["rule_language"], "prada")
         self.assertEqual(request["held_out"], {"trajectories": 2, "steps": 10, "every": 4})
         eid = started["experiment"]["id"]
-        deadline = time.time() + 120
-        while time.time() < deadline:
-            _, e = self.server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
-            if e["experiment"]["status"] != "running":
-                break
-            time.sleep(0.1)
-        CONTRACT.validate("GET", "/api/v1/experiments/{id}", 200, e)
-        self.assertEqual(e["experiment"]["status"], "done")
+        e = self.wait_done(eid)
         points = e["experiment"]["summary"]["summary"]["batch"]
         # Measured after steps 4, 8 and the last, 10; a distance, as a rules world knows its truth.
         measured = [p["step"] for p in points if "mean_variational_distance" in p]
