@@ -75,7 +75,8 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
     if (j.contains("noise")) {
       RULELAB_ASSIGN_OR_RETURN(std::string noise, GetString(j["noise"], "world.noise"));
       const std::optional<NoiseModel> model = ParseNoiseModel(noise);
-      if (!model) return Bad("world.noise", "must be \"flip\" or \"none\"");
+      // Uploaded texts declare no noise rules, so "world" has nothing to apply here.
+      if (!model || *model == NoiseModel::kDeclared) return Bad("world.noise", "must be \"flip\" or \"none\"");
       w.noise = *model;
     }
   } else if (kind == "ppddl") {

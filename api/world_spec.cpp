@@ -44,6 +44,7 @@ Result<WorldSpec> BuiltinRulesWorld(const std::string& name, const std::string& 
   const std::string dir = data_dir + "/worlds/" + name + "/";
   RulesWorldSpec r;
   r.source = RulesWorldSpec::Source::kTexts;
+  r.noise = NoiseModel::kFlipLiteral;  // as stored sessions ran (WorldSpecFromRequest)
   for (auto [file, text] : {std::pair{"symbols.dat", &r.symbols}, {"rules.dat", &r.rules}, {"state.dat", &r.state}}) {
     auto read = prada::ReadFile(dir + file);
     if (!read.ok()) return Error::Semantic("unknown world '" + name + "'", "world.name");

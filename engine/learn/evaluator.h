@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -55,6 +56,9 @@ class RuleEvaluator {
   // derived from the parent's covered experiences (a literal can only filter bindings, and a
   // new reference must be unique given them) instead of rescanning the data.
   EvaluationPtr Specialize(const RuleEvaluation& parent, const Literal& literal);
+  // The same with several literals added at once; the same fast path applies when together
+  // they introduce at most one new variable.
+  EvaluationPtr Specialize(const RuleEvaluation& parent, std::span<const Literal> literals);
 
   // Brings an evaluation up to date with the dataset (new experiences, changed weights).
   EvaluationPtr Refresh(const EvaluationPtr& e);
@@ -74,6 +78,7 @@ class RuleEvaluator {
   const Dataset& data_;
   OutcomeParameters parameters_;
   PhaseProfile* profile_;
+  FitCache fits_;
   std::unordered_map<std::string, std::shared_ptr<RuleEvaluation>> cache_;
 };
 

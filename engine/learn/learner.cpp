@@ -5,6 +5,7 @@
 #include "engine/learn/evaluator.h"
 #include "engine/learn/experience_store.h"
 #include "engine/learn/hypothesis.h"
+#include "engine/learn/multistart.h"
 #include "engine/learn/search.h"
 
 namespace rulelab::learn {
@@ -39,13 +40,19 @@ struct Learner::Impl {
         parameters(std::move(p)),
         rng(parameters.seed),
         store(v, parameters.reduction),
-        evaluator(std::make_unique<RuleEvaluator>(store.data(), OutcomeParametersOf(parameters), &profile)) {
+        evaluator(std::make_unique<RuleEvaluator>(store.data(), OutcomeParametersOf(parameters), &profile)),
+        multistart(MakeMultiStart()) {
     blank_statistics.search = search.MakeStatistics();
     Report();
   }
 
+  std::unique_ptr<MultiStartSearch> MakeMultiStart() const {
+    return std::make_unique<MultiStartSearch>(store.data(), OutcomeParametersOf(parameters), parameters.multistart);
+  }
   void BeginStatistics();
   Hypothesis SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus);
+  // The search from the default rule alone: the best of several starts (multistart.h).
+  Hypothesis SearchFromScratch();
   // Batch learning (the thesis's Algorithm 2): the search from the default rule alone, with
   // the generator reseeded, so that the rules are a function of the data.
   void RelearnFromScratch();
@@ -64,6 +71,7 @@ struct Learner::Impl {
   ExperienceStore store;
   PhaseProfile profile;  // the evaluator adds to it
   std::unique_ptr<RuleEvaluator> evaluator;
+  std::unique_ptr<MultiStartSearch> multistart;  // refers to the store's data, as the evaluator
   RuleSearch search;
   // Statistics before a call: the operators named, nothing counted. Copied over `statistics`
   // at the start of each call, which reuses its storage (no update allocates the names).
@@ -84,6 +92,7 @@ void Learner::Impl::BeginStatistics() {
 
 const LearnReport& Learner::Impl::Finish(Clock::time_point t0) {
   evaluator->Trim(parameters.max_cached_rules);
+  multistart->Trim(parameters.max_cached_rules);
   statistics.phases = profile;
   statistics.seconds = SecondsSince(t0);
   Report();
@@ -104,12 +113,21 @@ void Learner::Impl::Report() {
 
 Hypothesis Learner::Impl::SearchFrom(Hypothesis start, const std::vector<uint32_t>* focus) {
   SearchContext ctx{store.data(), *evaluator, parameters.score, parameters.operators, focus};
-  return search.Run(ctx, std::move(start), parameters.search, rng, &statistics.search);
+  // A focused search, after nearly every new experience, keeps to the first tier of operators;
+  // the second tier's dearer neighbourhoods wait for the periodic full searches (search.h).
+  SearchParameters p = parameters.search;
+  if (focus) p.max_tier = 1;
+  return search.Run(ctx, std::move(start), p, rng, &statistics.search);
+}
+
+Hypothesis Learner::Impl::SearchFromScratch() {
+  SearchContext ctx{store.data(), *evaluator, parameters.score, parameters.operators, nullptr};
+  return multistart->Run(ctx, search, parameters.search, rng, parameters.seed, &statistics.search, &profile);
 }
 
 void Learner::Impl::RelearnFromScratch() {
   rng.Seed(parameters.seed);
-  hypothesis = SearchFrom(Hypothesis(), nullptr);
+  hypothesis = SearchFromScratch();
   statistics.searched_from_scratch = true;
 }
 
@@ -159,9 +177,10 @@ void Learner::Impl::Relearn(const ExperienceStore::Placement& placed) {
     }
   }
   const IncrementalParameters& inc = parameters.incremental;
-  if (inc.restart_on_doubling && seen >= inc.min_restart_size && seen >= 2 * std::max<size_t>(last_restart_size, 1)) {
+  if (inc.restart_on_doubling && seen >= inc.min_restart_size &&
+      static_cast<double>(seen) >= inc.restart_growth * static_cast<double>(std::max<size_t>(last_restart_size, 1))) {
     last_restart_size = seen;
-    Hypothesis fresh = SearchFrom(Hypothesis(), nullptr);
+    Hypothesis fresh = SearchFromScratch();
     statistics.searched_from_scratch = true;
     if (fresh.Score(store.data(), parameters.score) > hypothesis.Score(store.data(), parameters.score)) {
       hypothesis = std::move(fresh);
@@ -185,9 +204,11 @@ Result<LearnReport> Learner::Fit(const std::vector<Experience>& experiences) {
     }
   }
   m.hypothesis = Hypothesis();
-  m.evaluator.reset();  // it refers to the old store's data
+  m.multistart.reset();  // both refer to the old store's data
+  m.evaluator.reset();
   m.store = std::move(store);
   m.evaluator = std::make_unique<RuleEvaluator>(m.store.data(), OutcomeParametersOf(m.parameters), &m.profile);
+  m.multistart = m.MakeMultiStart();
   m.seen = experiences.size();
   m.updates = 0;
   m.searches = 0;

@@ -30,6 +30,7 @@
 #include "engine/core/rng.h"
 #include "engine/learn/hypothesis.h"
 #include "engine/learn/parameters.h"
+#include "engine/learn/rule_language.h"
 
 namespace rulelab::learn {
 
@@ -44,6 +45,8 @@ struct SearchContext {
 
   bool InFocus(const RuleEvaluation& r) const;
   bool InFocus(uint32_t experience) const;
+  // Whether a candidate rule is in the search's rule language.
+  bool Admits(const Rule& rule) const { return InLanguage(rule, parameters.language); }
 };
 
 struct Candidate {
@@ -66,7 +69,8 @@ std::vector<std::unique_ptr<SearchOperator>> MakeAllOperators();
 std::unique_ptr<SearchOperator> MakeOperator(const std::string& name);
 
 // ExplainExperiences' first rule for experience `index`: Pasula's steps 1 and 2 (exposed for
-// tests). Changed objects whose description is not unique are not made references.
+// tests). Changed objects whose description is not unique, or would take the rule out of the
+// rule language, are not made references.
 Rule MostSpecificRule(const Dataset& data, size_t index, const OperatorParameters& p);
 
 }  // namespace rulelab::learn

@@ -37,4 +37,14 @@ std::vector<std::string> AllSettingNames() {
   return {"batch", "incremental", "batch+exact", "batch+abstract", "incremental+exact", "incremental+abstract"};
 }
 
+const char* RuleLanguageName(RuleLanguage language) {
+  return language == RuleLanguage::kPrada ? "prada" : "extended";
+}
+
+std::optional<RuleLanguage> ParseRuleLanguage(const std::string& name) {
+  if (name == "extended") return RuleLanguage::kExtended;
+  if (name == "prada") return RuleLanguage::kPrada;
+  return std::nullopt;
+}
+
 }  // namespace rulelab::learn

@@ -24,6 +24,8 @@ struct SearchStatistics {
   bool hit_step_cap = false;
   double initial_score = 0;
   double final_score = 0;
+  int starts = 1;      // searches run (multistart.h)
+  int best_start = 0;  // the one whose result was kept
 };
 
 // Where the learner's time goes.

@@ -28,7 +28,12 @@ Result<RulesWorldDescription> LoadRules(const RulesWorldSpec& spec) {
 
 Result<WorldFactory> RulesFactory(const RulesWorldSpec& spec) {
   RULELAB_ASSIGN_OR_RETURN(RulesWorldDescription d, LoadRules(spec));
-  d.noise = spec.noise;
+  if (spec.noise) {
+    if (*spec.noise == NoiseModel::kDeclared && d.noise_rules.rules.empty()) {
+      return Error::InvalidArgument("noise 'world': the world declares no noise rules", "noise");
+    }
+    d.noise = *spec.noise;
+  }
   auto description = std::make_shared<const RulesWorldDescription>(std::move(d));
   return WorldFactory([description]() -> Result<std::unique_ptr<World>> {
     return std::unique_ptr<World>(std::make_unique<RulesWorld>(*description));

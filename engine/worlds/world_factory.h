@@ -15,7 +15,8 @@ namespace rulelab {
 // world from it on every call, and may be called from any thread. Fails, making nothing:
 //  - desk: as desk::DeskWorld::Create fails for the scenario (one is built to check);
 //  - rules: as LoadRulesWorld fails for kFiles; for kTexts as ParseRulesWorld fails, as
-//    kInvalidArgument with field() `label`;
+//    kInvalidArgument with field() `label`; kInvalidArgument, field "noise", when the spec
+//    asks for declared noise of a world that declares none;
 //  - ppddl: as LoadPpddlWorld fails for kFiles; for kTexts as ppddl::ParseModel fails, as
 //    kInvalidArgument with field() `label`;
 //  - data: kInvalidArgument, field "kind": uploaded experiences are no world to act in.

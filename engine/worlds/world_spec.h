@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -34,7 +35,9 @@ struct RulesWorldSpec {
   Source source = Source::kFiles;
   std::string symbols, rules, state;
   std::string label = "world";
-  NoiseModel noise = NoiseModel::kFlipLiteral;
+  // What noise does; unset: the world's own model (declared when kFiles finds its noise
+  // rules, NoiseRulesPath; flip otherwise). kDeclared needs declared noise rules.
+  std::optional<NoiseModel> noise;
 };
 
 // The rules world of a PPDDL problem's imported true model (engine/world/ppddl_world.h).
