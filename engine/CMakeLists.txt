@@ -7,6 +7,8 @@ add_subdirectory(formats)
 add_subdirectory(learn)
 add_subdirectory(world)  # and world/desk, the Bullet desk world
 add_subdirectory(worlds)  # every kind of world from its typed description
+# Planning with rules (engine/plan): above the learner and the worlds; experiments use it.
+add_subdirectory(plan)
 add_subdirectory(experiment)
 
 # Everything but the desk world (which links Bullet), for programs and tests that use the
@@ -14,6 +16,3 @@ add_subdirectory(experiment)
 add_library(rulelab_engine INTERFACE)
 target_link_libraries(rulelab_engine INTERFACE
   rulelab_core rulelab_logic rulelab_formats rulelab_learn rulelab_world rulelab_experiment)
-
-# Planning with rules (engine/plan): above the learner and the worlds; not part of rulelab_engine.
-add_subdirectory(plan)

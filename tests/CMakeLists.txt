@@ -62,6 +62,7 @@ add_subdirectory(cli)
 
 # Test folders of their own (each defines its executables when its subject exists).
 add_subdirectory(engine/plan)
+add_subdirectory(engine/experiment)
 foreach(dir layers engine/world/desk render server web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -1,2 +1,4 @@
-# engine/experiment: the thesis's six-setting comparison over any world.
-rulelab_layer_library(rulelab_experiment SOURCES experiment.cpp USES rulelab_learn rulelab_world)
+# engine/experiment: the thesis's six-setting comparison over any world, and planning success
+# as a measure of each setting's rules (planning_evaluation).
+rulelab_layer_library(rulelab_experiment SOURCES experiment.cpp planning_evaluation.cpp
+  USES rulelab_learn rulelab_world rulelab_plan)

@@ -29,15 +29,21 @@ Status ValidateSpec(const ExperimentSpec& spec) {
   if (spec.runs < 1) return Error::InvalidArgument("runs must be at least 1", "runs");
   if (spec.steps < 1) return Error::InvalidArgument("steps must be at least 1", "steps");
   if (spec.jobs < 1) return Error::InvalidArgument("jobs must be at least 1", "jobs");
+  if (spec.evaluate) return ValidatePlanningSpec(*spec.evaluate, spec.steps);
   return Status::Ok();
 }
 
 namespace {
 
-// One run: its trajectory, then every setting learning along it.
+// One run: its trajectory, then every setting learning along it; with spec.evaluate, the
+// planning records of the run go to `planning`.
 Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFactory& make_world, int run,
-                                       const std::atomic<bool>* cancel) {
+                                       const std::atomic<bool>* cancel, std::vector<PlanningRecord>& planning) {
   RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<World> world, make_world());
+  std::unique_ptr<PlanningEvaluator> evaluator;
+  if (spec.evaluate) {
+    RULELAB_ASSIGN_OR_RETURN(evaluator, MakePlanningEvaluator(*spec.evaluate, make_world, *world, RunSeed(spec.seed, run)));
+  }
   Rng rng(RunSeed(spec.seed, run));
   std::vector<Experience> trajectory;
   trajectory.reserve(static_cast<size_t>(spec.steps));
@@ -68,7 +74,13 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
                          .experiences_seen = report->experiences_seen,
                          .experiences_stored = report->experiences_stored,
                          .rules = report->rules.rules.size()});
+      if (evaluator && (t + 1) % spec.evaluate->every == 0) {
+        RULELAB_RETURN_IF_ERROR(EvaluateStep(*evaluator, learner.rules(), static_cast<int>(s), run, t + 1, planning));
+      }
     }
+  }
+  if (evaluator && evaluator->true_rules() && !(cancel && cancel->load())) {
+    RULELAB_RETURN_IF_ERROR(EvaluateTrueRules(*evaluator, run, spec.steps, planning));
   }
   return records;
 }
@@ -82,6 +94,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
   ExperimentResult result;
   result.spec = spec;
   std::vector<std::vector<StepRecord>> per_run(static_cast<size_t>(spec.runs));
+  std::vector<std::vector<PlanningRecord>> planning_per_run(static_cast<size_t>(spec.runs));
   std::atomic<int> next{0};
   std::mutex error_mutex;
   std::optional<Error> error;
@@ -94,13 +107,15 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         std::lock_guard<std::mutex> lock(error_mutex);
         if (error) return;
       }
-      auto records = RunOne(spec, make_world, run, cancel);
+      std::vector<PlanningRecord> planning;
+      auto records = RunOne(spec, make_world, run, cancel, planning);
       if (!records.ok()) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = records.error();
         return;
       }
       per_run[static_cast<size_t>(run)] = std::move(records).value();
+      planning_per_run[static_cast<size_t>(run)] = std::move(planning);
       if (progress) {
         const int done = progress->runs_done.fetch_add(1) + 1;
         if (progress->on_run) progress->on_run(done);
@@ -122,6 +137,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
       }
     }
   }
+  result.planning = OrderPlanningRecords(spec.settings.size(), planning_per_run);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -7,9 +7,11 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/experiment/planning_evaluation.h"
 #include "engine/learn/learner.h"
 #include "engine/world/world.h"
 
@@ -22,6 +24,8 @@ struct ExperimentSpec {
   uint64_t seed = 1;
   int jobs = 1;                           // runs learned in parallel
   learn::LearnerParameters learner;       // mode and reduction are set per setting
+  // Planning success every few steps (planning_evaluation.h); none when empty.
+  std::optional<PlanningEvaluationSpec> evaluate;
 };
 
 // One learning step of one setting in one run.
@@ -45,6 +49,7 @@ struct SummaryPoint {
 struct ExperimentResult {
   ExperimentSpec spec;
   std::vector<StepRecord> records;  // ordered by setting, run, step
+  std::vector<PlanningRecord> planning;  // with `evaluate`: by setting (the true rules last), run, step
   bool cancelled = false;
   double seconds = 0;               // wall time of the whole experiment
 

@@ -28,7 +28,7 @@ ALLOWED = {
     "engine/world": ["engine/core", "engine/logic", "engine/formats"],
     "engine/world/desk": ["engine/core", "engine/logic", "engine/formats", "engine/world"],
     "engine/worlds": ["engine/core", "engine/logic", "engine/formats", "engine/world", "engine/world/desk"],
-    "engine/experiment": ["engine/core", "engine/logic", "engine/learn", "engine/world"],
+    "engine/experiment": ["engine/core", "engine/logic", "engine/learn", "engine/world", "engine/plan"],
     "engine/plan": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world"],
     "api": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world", "engine/world/desk",
             "engine/worlds", "engine/experiment", "engine/plan"],
