@@ -27,6 +27,69 @@ Result<int> Count(const Json& v, const std::string& key, int hi) {
   return v.get<int>();
 }
 
+Result<PlanningEvaluationSpec> EvaluateFromJson(const Json& j) {
+  const std::string path = "evaluate";
+  RULELAB_RETURN_IF_ERROR(CheckObject(j, path,
+                                      {"task", "every", "episodes", "max_steps", "planner", "horizon", "samples", "true_rules"},
+                                      {"task"}));
+  PlanningEvaluationSpec e;
+  RULELAB_ASSIGN_OR_RETURN(e.task, GetString(j["task"], Member(path, "task")));
+  if (j.contains("every")) {
+    RULELAB_ASSIGN_OR_RETURN(long long every, GetInteger(j["every"], Member(path, "every"), 1, kMaxExperimentSteps));
+    e.every = static_cast<int>(every);
+  }
+  if (j.contains("episodes")) {
+    RULELAB_ASSIGN_OR_RETURN(long long n, GetInteger(j["episodes"], Member(path, "episodes"), 1, kMaxEvaluationEpisodes));
+    e.episodes = static_cast<int>(n);
+  }
+  if (j.contains("max_steps")) {
+    RULELAB_ASSIGN_OR_RETURN(long long n, GetInteger(j["max_steps"], Member(path, "max_steps"), 1, kMaxEvaluationSteps));
+    e.max_steps = static_cast<int>(n);
+  }
+  if (j.contains("planner")) {
+    RULELAB_ASSIGN_OR_RETURN(std::string name, GetString(j["planner"], Member(path, "planner")));
+    const auto kind = plan::ParsePlannerKind(name);
+    if (!kind) return Bad(Member(path, "planner"), "unknown planner '" + name + "' (prada, a-prada, uct)");
+    e.planner.kind = *kind;
+  }
+  if (j.contains("horizon")) {
+    RULELAB_ASSIGN_OR_RETURN(long long n, GetInteger(j["horizon"], Member(path, "horizon"), 1, kMaxEvaluationHorizon));
+    e.planner.horizon = static_cast<int>(n);
+  }
+  if (j.contains("samples")) {
+    RULELAB_ASSIGN_OR_RETURN(long long n, GetInteger(j["samples"], Member(path, "samples"), 1, kMaxEvaluationSamples));
+    e.planner.samples = static_cast<int>(n);
+  }
+  if (j.contains("true_rules")) {
+    RULELAB_ASSIGN_OR_RETURN(e.true_rules, GetBool(j["true_rules"], Member(path, "true_rules")));
+  }
+  return e;
+}
+
+Json ToJson(const PlanningEvaluationSpec& e) {
+  return {{"task", e.task},
+          {"every", e.every},
+          {"episodes", e.episodes},
+          {"max_steps", e.max_steps},
+          {"planner", plan::PlannerKindName(e.planner.kind)},
+          {"horizon", e.planner.horizon},
+          {"samples", e.planner.samples},
+          {"true_rules", e.true_rules}};
+}
+
+// The bounds that need the whole request: evaluations within the run, and the work in total.
+Status CheckEvaluationSize(const ExperimentRequest& r) {
+  if (r.evaluate->every > r.steps) return Bad("evaluate.every", "must be at most steps (" + std::to_string(r.steps) + ")");
+  const long long decisions = static_cast<long long>(r.runs) * static_cast<long long>(r.settings.size() + 1) *
+                              (r.steps / r.evaluate->every) * r.evaluate->episodes * r.evaluate->max_steps;
+  if (decisions > kMaxEvaluationDecisions) {
+    return Bad("evaluate", "up to " + std::to_string(decisions) + " planner calls (runs × (settings + 1) × steps / every × " +
+                               "episodes × max_steps); at most " + std::to_string(kMaxEvaluationDecisions) +
+                               ": fewer runs, episodes or evaluations");
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j) {
@@ -46,6 +109,8 @@ Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j) {
     } else if (k == "seed") {
       if (!v.is_number_unsigned()) return Bad("seed", "a non-negative integer");
       r.seed = v.get<uint64_t>();
+    } else if (k == "evaluate") {
+      RULELAB_ASSIGN_OR_RETURN(r.evaluate, EvaluateFromJson(v));
     } else if (k == "learner") {
       if (v.is_object() && v.contains("seed")) {
         return Bad("learner.seed", "each run's learners are seeded from the experiment's seed");
@@ -55,6 +120,7 @@ Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j) {
       return Bad(k, "unknown member '" + k + "'");
     }
   }
+  if (r.evaluate) RULELAB_RETURN_IF_ERROR(CheckEvaluationSize(r));
   return r;
 }
 
@@ -67,8 +133,10 @@ Result<ExperimentRequest> ExperimentRequestFromBody(std::string_view body) {
 Json ToJson(const ExperimentRequest& r) {
   Json learner = ToJson(r.learner);
   for (const char* set_per_run : {"seed", "mode", "reduction"}) learner.erase(set_per_run);
-  return {{"world", ToJson(r.world)}, {"settings", r.settings}, {"runs", r.runs},
-          {"steps", r.steps},         {"seed", r.seed},         {"learner", learner}};
+  Json j = {{"world", ToJson(r.world)}, {"settings", r.settings}, {"runs", r.runs},
+            {"steps", r.steps},         {"seed", r.seed},         {"learner", learner}};
+  if (r.evaluate) j["evaluate"] = ToJson(*r.evaluate);
+  return j;
 }
 
 std::string ExperimentRequestText(const ExperimentRequest& r) { return ToJson(r).dump(); }
@@ -80,8 +148,37 @@ ExperimentSpec ToExperimentSpec(const ExperimentRequest& r) {
   spec.steps = r.steps;
   spec.seed = r.seed;
   spec.learner = r.learner;
+  spec.evaluate = r.evaluate;
   return spec;
 }
+
+namespace {
+
+Json PlanningJson(const ExperimentResult& r) {
+  const PlanningEvaluationSpec& e = *r.spec.evaluate;
+  const auto curve = PlanningCurve(r.spec.settings.size(), r.planning);
+  Json by_setting = Json::object();
+  for (size_t s = 0; s < curve.size(); ++s) {
+    Json points = Json::array();
+    for (const PlanningPoint& p : curve[s]) {
+      points.push_back({{"step", p.step},
+                        {"runs", p.runs},
+                        {"mean_success_rate", Number(p.mean_success)},
+                        {"sd_success_rate", Number(p.sd_success)},
+                        {"mean_steps", Number(p.mean_steps)},
+                        {"mean_plan_ms", Number(p.mean_plan_ms)}});
+    }
+    by_setting[s < r.spec.settings.size() ? r.spec.settings[s] : std::string("true")] = std::move(points);
+  }
+  return {{"task", e.task},
+          {"every", e.every},
+          {"episodes", e.episodes},
+          {"max_steps", e.max_steps},
+          {"planner", plan::PlannerKindName(e.planner.kind)},
+          {"curve", std::move(by_setting)}};
+}
+
+}  // namespace
 
 Json SummaryJson(const ExperimentResult& r) {
   const auto summary = r.Summary();
@@ -100,9 +197,11 @@ Json SummaryJson(const ExperimentResult& r) {
     }
     by_setting[r.spec.settings[s]] = std::move(points);
   }
-  return {{"settings", r.spec.settings}, {"runs", r.spec.runs},   {"steps", r.spec.steps},
-          {"seed", r.spec.seed},         {"seconds", r.seconds}, {"cancelled", r.cancelled},
-          {"summary", by_setting}};
+  Json j = {{"settings", r.spec.settings}, {"runs", r.spec.runs},   {"steps", r.spec.steps},
+            {"seed", r.spec.seed},         {"seconds", r.seconds}, {"cancelled", r.cancelled},
+            {"summary", by_setting}};
+  if (r.spec.evaluate) j["planning"] = PlanningJson(r);
+  return j;
 }
 
 std::string SummaryText(const ExperimentResult& r) { return SummaryJson(r).dump(); }

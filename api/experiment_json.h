@@ -3,10 +3,15 @@
 // `rulelab experiment` writes as summary.json and the server serves.
 //
 // Request: {"world":{...as for a session...},"settings":"all"|["batch",...],"runs":50,
-//           "steps":100,"seed":1,"learner":{...learner parameters, but no seed...}}
-// every member optional (the defaults shown; the learner's defaults are LearnerParameters').
+//           "steps":100,"seed":1,"learner":{...learner parameters, but no seed...},
+//           "evaluate":{"task":"tower:3","every":25,"episodes":10,"max_steps":20,
+//                       "planner":"prada","horizon":4,"samples":500,"true_rules":true}}
+// every member optional (the defaults shown; the learner's defaults are LearnerParameters');
+// without "evaluate" no planning is evaluated. In "evaluate" only "task" is required; the
+// planner's budget is in samples, so that the figures repeat (engine/plan/planner.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +24,13 @@ namespace rulelab::api {
 
 inline constexpr int kMaxExperimentRuns = 200;
 inline constexpr int kMaxExperimentSteps = 1000;
+inline constexpr int kMaxEvaluationEpisodes = 100;
+inline constexpr int kMaxEvaluationSteps = 100;     // max_steps
+inline constexpr int kMaxEvaluationSamples = 5000;
+inline constexpr int kMaxEvaluationHorizon = 20;
+// Planner calls the evaluation may make at most: runs × (settings + 1) × evaluations ×
+// episodes × max_steps, so that one request cannot occupy the workers for days.
+inline constexpr long long kMaxEvaluationDecisions = 1000000;
 
 struct ExperimentRequest {
   WorldRequest world;
@@ -27,6 +39,7 @@ struct ExperimentRequest {
   int steps = 100;                  // [1, kMaxExperimentSteps]
   uint64_t seed = 1;
   learn::LearnerParameters learner;  // its seed, mode and reduction are set per run and setting
+  std::optional<PlanningEvaluationSpec> evaluate;
 };
 
 // Strict, as the other requests; the settings' names are checked by ValidateSpec.
@@ -41,7 +54,11 @@ ExperimentSpec ToExperimentSpec(const ExperimentRequest& r);
 
 // {"settings":[...],"runs","steps","seed","seconds","cancelled",
 //  "summary":{"<setting>":[{"step","mean_seconds","sd_seconds","mean_score","sd_score",
-//                           "mean_experiences_stored","mean_rules"}...]}}
+//                           "mean_experiences_stored","mean_rules"}...]}
+//  [,"planning":{"task","every","episodes","max_steps","planner",
+//                "curve":{"<setting>"|"true":[{"step","runs","mean_success_rate",
+//                         "sd_success_rate","mean_steps","mean_plan_ms"}...]}}]}
+// "planning" when the experiment evaluated planning; "true" for the world's true rules.
 Json SummaryJson(const ExperimentResult& r);
 std::string SummaryText(const ExperimentResult& r);
 

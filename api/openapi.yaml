@@ -678,6 +678,28 @@ components:
         steps: {type: integer, minimum: 1, maximum: 1000, default: 100}
         seed: {type: integer, minimum: 0, default: 1}
         learner: {$ref: "#/components/schemas/LearnerParameters"}
+        evaluate: {$ref: "#/components/schemas/PlanningEvaluation"}
+    PlanningEvaluation:
+      type: object
+      additionalProperties: false
+      required: [task]
+      description: >-
+        Planning success as a measure (docs/design.md §9.6): every `every` steps of a run, each
+        setting's current rules plan on `episodes` held-out instances of `task`, the same
+        instances for every setting of the run, and the world's true rules (where it has them:
+        rules and PPDDL worlds) on the same instances, recorded as setting "true". At most
+        1,000,000 planner calls in all (runs × (settings + 1) × steps / every × episodes ×
+        max_steps), else 400 naming `evaluate`. A task the world cannot have is a 400 naming
+        `evaluate.task`.
+      properties:
+        task: {type: string, description: "a task generator: tower:N, clearance, inbox, inbox:X, goal:<literals>", example: "tower:3"}
+        every: {type: integer, minimum: 1, maximum: 1000, default: 25, description: "at most `steps`"}
+        episodes: {type: integer, minimum: 1, maximum: 100, default: 10}
+        max_steps: {type: integer, minimum: 1, maximum: 100, default: 20, description: actions per episode}
+        planner: {type: string, enum: [prada, a-prada, uct], default: prada}
+        horizon: {type: integer, minimum: 1, maximum: 20, default: 4}
+        samples: {type: integer, minimum: 1, maximum: 5000, default: 500, description: "PRADA: action sequences; UCT: episodes"}
+        true_rules: {type: boolean, default: true, description: "also plan with the world's true rules (the ceiling)"}
     Experiment:
       type: object
       required: [id, created, status, runs_done, runs, request]
@@ -720,3 +742,27 @@ components:
                 sd_score: {type: number, nullable: true}
                 mean_experiences_stored: {type: number}
                 mean_rules: {type: number}
+        planning:
+          type: object
+          description: With `evaluate`. `curve` has one entry per setting, and "true" for the world's true rules.
+          required: [task, every, episodes, max_steps, planner, curve]
+          properties:
+            task: {type: string}
+            every: {type: integer}
+            episodes: {type: integer}
+            max_steps: {type: integer}
+            planner: {type: string}
+            curve:
+              type: object
+              additionalProperties:
+                type: array
+                items:
+                  type: object
+                  required: [step, runs, mean_success_rate, sd_success_rate, mean_steps, mean_plan_ms]
+                  properties:
+                    step: {type: integer, minimum: 1}
+                    runs: {type: integer, minimum: 1}
+                    mean_success_rate: {type: number, minimum: 0, maximum: 1}
+                    sd_success_rate: {type: number, minimum: 0}
+                    mean_steps: {type: number, minimum: 0}
+                    mean_plan_ms: {type: number, minimum: 0, description: "mean over runs of each run's median wall time per planner call"}

@@ -12,6 +12,7 @@
 #include "api/world_spec.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/plan_options.h"
 #include "engine/worlds/world_factory.h"
 
 namespace rulelab::cli {
@@ -40,6 +41,19 @@ void PrintSummary(const ExperimentResult& r) {
                 1e3 * total / static_cast<double>(summary[s].size()), 1e3 * p.mean_seconds, p.mean_score, p.sd_score,
                 p.mean_stored, p.mean_rules);
   }
+  if (!r.planning.empty()) {
+    // Success rate (mean over runs) at each evaluation step; the true rules last.
+    const auto curve = PlanningCurve(r.spec.settings.size(), r.planning);
+    std::printf("\nplanning %s: %% of %d held-out instances solved (mean over runs) after ... steps\n%-22s",
+                r.spec.evaluate->task.c_str(), r.spec.evaluate->episodes, "setting");
+    for (const PlanningPoint& p : curve[0]) std::printf(" %6d", p.step);
+    std::printf("\n");
+    for (size_t s = 0; s < curve.size(); ++s) {
+      std::printf("%-22s", s < r.spec.settings.size() ? r.spec.settings[s].c_str() : "true");
+      for (const PlanningPoint& p : curve[s]) std::printf(" %6.1f", 100 * p.mean_success);
+      std::printf("\n");
+    }
+  }
   std::printf("\n%d runs × %d steps × %zu settings in %.1f s\n", r.spec.runs, r.spec.steps, r.spec.settings.size(),
               r.seconds);
 }
@@ -48,8 +62,11 @@ void PrintSummary(const ExperimentResult& r) {
 
 void AddExperimentCommand(CLI::App& app) {
   struct Options {
-    std::string world, settings = "all", out;
+    std::string world, settings = "all", out, evaluate;
     ExperimentSpec spec;
+    PlanningEvaluationSpec eval;
+    PlanOptions plan;
+    std::vector<CLI::Option*> planner_options;
   };
   auto opt = std::make_shared<Options>();
   opt->spec.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -65,11 +82,42 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_option("--p-min-default", opt->spec.learner.score.p_min_default, "noise likelihood of the default rule")
       ->capture_default_str();
   cmd->add_flag("!--unweighted", opt->spec.learner.weighted, "drop duplicates instead of counting them (the thesis)");
-  cmd->add_option("--out", opt->out, "directory for steps.csv and summary.json")->required();
+  cmd->add_option("--out", opt->out, "directory for steps.csv, summary.json (and planning.csv)")->required();
+  auto* evaluate = cmd->add_option("--evaluate", opt->evaluate,
+                                   "plan:<task>: every --eval-every steps, plan with each setting's rules on held-out "
+                                   "instances of the task (tower:N, clearance, inbox[:X], goal:<literals>)");
+  cmd->add_option("--eval-every", opt->eval.every, "steps between planning evaluations")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000))
+      ->needs(evaluate);
+  cmd->add_option("--eval-episodes", opt->eval.episodes, "held-out task instances per evaluation")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000))
+      ->needs(evaluate);
+  cmd->add_option("--eval-max-steps", opt->eval.max_steps, "actions per evaluation episode")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000))
+      ->needs(evaluate);
+  cmd->add_flag("!--eval-no-true-rules", opt->eval.true_rules, "do not plan with a rules world's true rules (the ceiling)")
+      ->needs(evaluate);
+  opt->planner_options = AddPlannerOptions(cmd, opt->plan);
   cmd->callback([opt]() {
     opt->spec.settings = SplitSettings(opt->settings);
+    if (!opt->evaluate.empty()) {
+      if (opt->evaluate.rfind("plan:", 0) != 0 || opt->evaluate.size() == 5) {
+        throw Exit{kExitBadInput, "--evaluate: expected plan:<task> (e.g. plan:tower:3), not '" + opt->evaluate + "'"};
+      }
+      opt->eval.task = opt->evaluate.substr(5);
+      opt->eval.planner = Parameters(opt->plan);
+      opt->spec.evaluate = opt->eval;
+    } else {
+      for (const CLI::Option* o : opt->planner_options) {
+        if (o->count() > 0) throw Exit{kExitBadInput, o->get_name() + " applies only with --evaluate plan:<task>"};
+      }
+    }
     OrExit(ValidateSpec(opt->spec));
     const WorldFactory factory = OrExit(MakeWorldFactory(OrExit(api::ParseWorldSpec(opt->world))));
+    if (opt->spec.evaluate) OrExit(CheckPlanningTask(*opt->spec.evaluate, factory));
     std::error_code ec;
     std::filesystem::create_directories(opt->out, ec);
     if (ec) throw Exit{kExitFailure, "cannot create '" + opt->out + "': " + ec.message()};
@@ -96,6 +144,7 @@ void AddExperimentCommand(CLI::App& app) {
     const ExperimentResult r = OrExit(std::move(result), kExitFailure);
     WriteTextFile(opt->out + "/steps.csv", StepsCsv(r));
     WriteTextFile(opt->out + "/summary.json", api::SummaryJson(r).dump(1) + "\n");
+    if (r.spec.evaluate) WriteTextFile(opt->out + "/planning.csv", PlanningCsv(r.spec.settings, r.planning));
     PrintSummary(r);
   });
 }

@@ -11,6 +11,7 @@
 #include "api/world_spec.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/plan_options.h"
 #include "engine/formats/prada_text.h"
 #include "engine/plan/agent.h"
 #include "engine/plan/exact.h"
@@ -20,39 +21,37 @@
 
 namespace rulelab::cli {
 
-namespace {
-
-// The planner options both commands take.
-struct PlanOptions {
-  std::string planner = "prada";
-  plan::PlannerParameters params;
-};
-
-void AddPlannerOptions(CLI::App* cmd, PlanOptions& o) {
-  cmd->add_option("--planner", o.planner, "prada, a-prada or uct")->capture_default_str()->check(CLI::IsMember({"prada", "a-prada", "uct"}));
-  cmd->add_option("--horizon", o.params.horizon, "actions looked ahead")->capture_default_str()->check(CLI::Range(1, 100));
-  cmd->add_option("--discount", o.params.discount, "discount of rewards per step")->capture_default_str();
-  auto* samples = cmd->add_option("--samples", o.params.samples, "PRADA: action sequences; UCT: episodes")
-                      ->capture_default_str()
-                      ->check(CLI::Range(1, 10000000));
-  cmd->add_option("--budget-ms", o.params.budget_ms, "plan for this long instead of a number of samples (not deterministic)")
+std::vector<CLI::Option*> AddPlannerOptions(CLI::App* cmd, PlanOptions& o) {
+  std::vector<CLI::Option*> added;
+  auto add = [&](CLI::Option* option) {
+    added.push_back(option);
+    return option;
+  };
+  add(cmd->add_option("--planner", o.planner, "prada, a-prada or uct")->capture_default_str()->check(CLI::IsMember({"prada", "a-prada", "uct"})));
+  add(cmd->add_option("--horizon", o.params.horizon, "actions looked ahead")->capture_default_str()->check(CLI::Range(1, 100)));
+  add(cmd->add_option("--discount", o.params.discount, "discount of rewards per step")->capture_default_str());
+  auto* samples = add(cmd->add_option("--samples", o.params.samples, "PRADA: action sequences; UCT: episodes")
+                          ->capture_default_str()
+                          ->check(CLI::Range(1, 10000000)));
+  add(cmd->add_option("--budget-ms", o.params.budget_ms, "plan for this long instead of a number of samples (not deterministic)")
       ->check(CLI::Range(0.0, 3.6e6))
-      ->excludes(samples);
-  cmd->add_option("--threads", o.params.threads, "PRADA: threads evaluating sequences (results do not depend on it)")
+      ->excludes(samples));
+  add(cmd->add_option("--threads", o.params.threads, "PRADA: threads evaluating sequences (results do not depend on it)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
-  cmd->add_option("--relevance-boost", o.params.relevance_boost, "PRADA: weight of goal-relevant actions (0: libPRADA's sampling)")
-      ->capture_default_str();
-  cmd->add_option("--max-horizon", o.params.max_horizon, "PRADA: double the horizon up to this when nothing reaches the goal (0: never)")
-      ->capture_default_str();
-  cmd->add_option("--search-expansions", o.params.search_expansions,
-                  "PRADA: states a search on the most likely outcomes may expand when nothing reaches the goal (0: none)")
+      ->check(CLI::Range(1, 256)));
+  add(cmd->add_option("--relevance-boost", o.params.relevance_boost, "PRADA: weight of goal-relevant actions (0: libPRADA's sampling)")
+      ->capture_default_str());
+  add(cmd->add_option("--max-horizon", o.params.max_horizon, "PRADA: double the horizon up to this when nothing reaches the goal (0: never)")
+      ->capture_default_str());
+  add(cmd->add_option("--search-expansions", o.params.search_expansions,
+                      "PRADA: states a search on the most likely outcomes may expand when nothing reaches the goal (0: none)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1000000));
-  cmd->add_flag("!--no-heuristic-fallback", o.params.heuristic_fallback,
-               "PRADA: when nothing reaches the goal, give no action rather than follow the sequence closest to it");
-  cmd->add_option("--uct-c", o.params.uct_c, "UCT: exploration constant")->capture_default_str();
-  cmd->add_option("--noise-penalty", o.params.noise_penalty, "UCT: value factor after a noise outcome")->capture_default_str();
+      ->check(CLI::Range(0, 1000000)));
+  add(cmd->add_flag("!--no-heuristic-fallback", o.params.heuristic_fallback,
+                    "PRADA: when nothing reaches the goal, give no action rather than follow the sequence closest to it"));
+  add(cmd->add_option("--uct-c", o.params.uct_c, "UCT: exploration constant")->capture_default_str());
+  add(cmd->add_option("--noise-penalty", o.params.noise_penalty, "UCT: value factor after a noise outcome")->capture_default_str());
+  return added;
 }
 
 plan::PlannerParameters Parameters(const PlanOptions& o) {
@@ -61,6 +60,8 @@ plan::PlannerParameters Parameters(const PlanOptions& o) {
   OrExit(plan::ValidateParameters(p));
   return p;
 }
+
+namespace {
 
 // The first state line of a file (libPRADA's experience format: comments and blank lines skipped).
 State LoadState(const Vocabulary& v, const std::string& path) {

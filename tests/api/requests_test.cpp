@@ -112,6 +112,42 @@ TEST(ExperimentRequestTest, StrictMembersAndANormalisedRoundTrip) {
   EXPECT_EQ(all.settings, learn::AllSettingNames());
 }
 
+TEST(ExperimentRequestTest, PlanningEvaluationStrictlyAndRoundTrip) {
+  ExpectRejected(ExperimentRequestFromBody(R"({"evaluate":{}})"), "evaluate.task", "missing");
+  ExpectRejected(ExperimentRequestFromBody(R"({"evaluate":{"task":3}})"), "evaluate.task", "string");
+  ExpectRejected(ExperimentRequestFromBody(R"({"evaluate":{"task":"tower:3","budget_ms":5}})"), "evaluate.budget_ms",
+                 "unknown member");
+  ExpectRejected(ExperimentRequestFromBody(R"({"evaluate":{"task":"tower:3","planner":"astar"}})"), "evaluate.planner",
+                 "unknown planner 'astar'");
+  ExpectRejected(ExperimentRequestFromBody(R"({"evaluate":{"task":"tower:3","episodes":101}})"), "evaluate.episodes",
+                 "at most 100");
+  ExpectRejected(ExperimentRequestFromBody(R"({"evaluate":{"task":"tower:3","samples":0}})"), "evaluate.samples",
+                 "[1, 5000]");
+  ExpectRejected(ExperimentRequestFromBody(R"({"steps":10,"evaluate":{"task":"tower:3","every":11}})"), "evaluate.every",
+                 "at most steps (10)");
+  // 200 runs × 7 × 40 evaluations × 100 episodes × 100 steps: far too many planner calls.
+  ExpectRejected(ExperimentRequestFromBody(
+                     R"({"runs":200,"steps":1000,"evaluate":{"task":"tower:3","every":25,"episodes":100,"max_steps":100}})"),
+                 "evaluate", "planner calls");
+
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest r, ExperimentRequestFromBody(R"({"runs":4,"steps":40,
+      "evaluate":{"task":"tower:3","every":20,"episodes":5,"planner":"uct","samples":300,"true_rules":false}})"));
+  ASSERT_TRUE(r.evaluate.has_value());
+  EXPECT_EQ(ToJson(r)["evaluate"], Json::parse(R"({"task":"tower:3","every":20,"episodes":5,"max_steps":20,
+      "planner":"uct","horizon":4,"samples":300,"true_rules":false})"));
+  ASSERT_OK_AND_ASSIGN(ExperimentRequest again, ExperimentRequestFromBody(ExperimentRequestText(r)));
+  EXPECT_EQ(ToJson(again), ToJson(r));
+  const ExperimentSpec spec = ToExperimentSpec(again);
+  ASSERT_TRUE(spec.evaluate.has_value());
+  EXPECT_EQ(spec.evaluate->task, "tower:3");
+  EXPECT_EQ(spec.evaluate->every, 20);
+  EXPECT_EQ(spec.evaluate->episodes, 5);
+  EXPECT_EQ(spec.evaluate->planner.kind, plan::PlannerKind::kUct);
+  EXPECT_EQ(spec.evaluate->planner.samples, 300);
+  EXPECT_FALSE(spec.evaluate->true_rules);
+  EXPECT_TRUE(ValidateSpec(spec).ok());
+}
+
 TEST(StoredFormsTest, HistoryRecordsAndGeneratorStatesRoundTrip) {
   HistoryRecord r;
   r.step = 12;

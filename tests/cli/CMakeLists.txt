@@ -67,6 +67,36 @@ rulelab_cli_test(NAME render_unknown_scenario EXIT 2 STREAM stderr
 rulelab_cli_test(NAME experiment_bad_setting EXIT 2 STREAM stderr
   MATCH "unknown setting 'batch\\+fuzzy'"
   ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --settings batch+fuzzy --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
+# Planning success during an experiment (--evaluate plan:<task>): the table on stdout, then
+# planning.csv (2 settings × 2 runs × steps 5 and 10, then the true rules).
+rulelab_cli_test(NAME experiment_evaluate_plan EXIT 0
+  MATCH "planning tower:3: % of 2 held-out instances solved[^\n]*\nsetting +5 +10\nbatch +[0-9.]+ +[0-9.]+\nincremental +[0-9.]+ +[0-9.]+\ntrue +[0-9.]+ +[0-9.]+\n"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --settings batch,incremental --runs 2 --steps 10
+       --evaluate plan:tower:3 --eval-every 5 --eval-episodes 2 --eval-max-steps 8 --samples 50 --jobs 2
+       --out ${CMAKE_CURRENT_BINARY_DIR}/exp_plan)
+set_tests_properties(cli.experiment_evaluate_plan PROPERTIES FIXTURES_SETUP planning_csv)
+add_test(NAME cli.experiment_planning_csv COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/exp_plan/planning.csv)
+# Every record in order (CMake's regular expressions have no {n}).
+set(row "[0-2],[0-9.]+,[0-9.e+-]+\n")
+set(planning_csv_lines "^setting,run,step,episodes,successes,mean_steps,plan_ms\n")
+foreach(setting batch incremental true)
+  foreach(run 0 1)
+    foreach(step 5 10)
+      string(APPEND planning_csv_lines "${setting},${run},${step},2,${row}")
+    endforeach()
+  endforeach()
+endforeach()
+set_tests_properties(cli.experiment_planning_csv PROPERTIES FIXTURES_REQUIRED planning_csv
+  PASS_REGULAR_EXPRESSION "${planning_csv_lines}$")
+rulelab_cli_test(NAME experiment_evaluate_bad EXIT 2 STREAM stderr
+  MATCH "--evaluate: expected plan:<task> \\(e\\.g\\. plan:tower:3\\), not 'tower:3'"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --evaluate tower:3 --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
+rulelab_cli_test(NAME experiment_evaluate_bad_task EXIT 2 STREAM stderr
+  MATCH "tower:1"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --evaluate plan:tower:1 --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
+rulelab_cli_test(NAME experiment_planner_option_needs_evaluate EXIT 2 STREAM stderr
+  MATCH "--samples applies only with --evaluate plan:<task>"
+  ARGS experiment --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --samples 10 --out ${CMAKE_CURRENT_BINARY_DIR}/exp)
 
 # PPDDL out and in (issue 16): export a rule set, learn in the exported domain and in a PPDDL
 # world, and refuse what PPDDL cannot say and broken files.

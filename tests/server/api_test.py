@@ -469,6 +469,42 @@ class ExperimentTest(ServerTest):
         status, _, _ = self.server.request("DELETE", f"/api/v1/experiments/{eid}")
         self.assertEqual(status, 204)
 
+    def test_an_experiment_evaluates_planning(self):
+        body = {"world": {"kind": "rules", "name": "slippery"}, "settings": ["incremental"], "runs": 1, "steps": 10,
+                "seed": 3, "evaluate": {"task": "tower:3", "every": 5, "episodes": 2, "max_steps": 8, "samples": 50}}
+        _, started = self.server.json("POST", "/api/v1/experiments", body, expect=202)
+        CONTRACT.validate("POST", "/api/v1/experiments", 202, started)
+        self.assertEqual(started["experiment"]["request"]["evaluate"],
+                         {"task": "tower:3", "every": 5, "episodes": 2, "max_steps": 8, "planner": "prada",
+                          "horizon": 4, "samples": 50, "true_rules": True})
+        deadline = time.time() + 120
+        while time.time() < deadline:
+            _, got = self.server.json("GET", f"/api/v1/experiments/{started['experiment']['id']}", expect=200)
+            e = got["experiment"]
+            if e["status"] != "running":
+                break
+            time.sleep(0.1)
+        CONTRACT.validate("GET", "/api/v1/experiments/{id}", 200, {"experiment": e})
+        self.assertEqual(e["status"], "done", e.get("error"))
+        planning = e["summary"]["planning"]
+        self.assertEqual(planning["task"], "tower:3")
+        self.assertEqual(sorted(planning["curve"]), ["incremental", "true"])
+        for points in planning["curve"].values():
+            self.assertEqual([p["step"] for p in points], [5, 10])
+            for p in points:
+                self.assertEqual(p["runs"], 1)
+                self.assertTrue(0 <= p["mean_success_rate"] <= 1)
+                self.assertTrue(1 <= p["mean_steps"] <= 8)
+        # A task the world cannot have, and an evaluation past the run: 400 naming the member,
+        # nothing started.
+        _, before = self.server.json("GET", "/api/v1/experiments", expect=200)
+        bad = dict(body, evaluate={"task": "tower:1"})
+        self.expect_error("POST", "/api/v1/experiments", 400, body=bad, field="evaluate.task")
+        bad = dict(body, evaluate={"task": "tower:3", "every": 11})
+        self.expect_error("POST", "/api/v1/experiments", 400, body=bad, field="evaluate.every")
+        _, after = self.server.json("GET", "/api/v1/experiments", expect=200)
+        self.assertEqual(len(after["experiments"]), len(before["experiments"]))
+
     def test_cancel_and_bad_requests(self):
         body = {"world": {"kind": "rules", "name": "slippery"}, "runs": 200, "steps": 1000}
         _, started = self.server.json("POST", "/api/v1/experiments", body, expect=202)

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""The success-rate learning curve of an experiment with planning evaluation, as a chart and a
+Markdown table.
+
+Usage: bench/planning_figure.py DIR [--png docs/planning_curve.png] [--title TEXT]
+
+DIR is the --out directory of `rulelab experiment ... --evaluate plan:<task>`; this reads its
+planning.csv (setting,run,step,episodes,successes,mean_steps,plan_ms), prints a Markdown
+table of the success rate per setting and evaluation step (mean ± standard deviation over runs,
+in percent, with the pooled successes / instances) and, with --png, draws the curves with
+gnuplot (pngcairo). The true rules' ceiling (setting "true") is drawn dashed.
+"""
+import argparse
+import collections
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+ORDER = ["batch", "batch+exact", "batch+abstract", "incremental", "incremental+exact", "incremental+abstract", "true"]
+
+
+def read(path):
+    by = collections.defaultdict(list)  # (setting, step) -> [(successes, episodes, mean_steps, plan_ms)]
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            by[(row["setting"], int(row["step"]))].append(
+                (int(row["successes"]), int(row["episodes"]), float(row["mean_steps"]), float(row["plan_ms"])))
+    return by
+
+
+def stats(records):
+    rates = [s / e for s, e, _, _ in records]
+    n = len(rates)
+    mean = sum(rates) / n
+    sd = math.sqrt(sum((r - mean) ** 2 for r in rates) / (n - 1)) if n > 1 else 0.0
+    return {
+        "runs": n,
+        "mean": mean,
+        "sd": sd,
+        "successes": sum(s for s, _, _, _ in records),
+        "episodes": sum(e for _, e, _, _ in records),
+        "steps": sum(m for _, _, m, _ in records) / n,
+        "ms": sum(t for _, _, _, t in records) / n,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir")
+    ap.add_argument("--png")
+    ap.add_argument("--title", default="")
+    args = ap.parse_args()
+    by = read(os.path.join(args.dir, "planning.csv"))
+    settings = sorted({s for s, _ in by}, key=lambda s: ORDER.index(s) if s in ORDER else len(ORDER))
+    steps = sorted({t for _, t in by})
+    table = {(s, t): stats(by[(s, t)]) for (s, t) in by}
+
+    print("| setting | " + " | ".join(f"after {t}" for t in steps) + " |")
+    print("|---|" + "---:|" * len(steps))
+    for s in settings:
+        cells = []
+        for t in steps:
+            x = table.get((s, t))
+            cells.append(f"{100 * x['mean']:.1f} ± {100 * x['sd']:.1f} ({x['successes']}/{x['episodes']})" if x else "")
+        print(f"| {s} | " + " | ".join(cells) + " |")
+    print()
+    print("| setting | " + " | ".join(f"steps / ms after {t}" for t in steps) + " |")
+    print("|---|" + "---:|" * len(steps))
+    for s in settings:
+        cells = []
+        for t in steps:
+            x = table.get((s, t))
+            cells.append(f"{x['steps']:.1f} / {x['ms']:.1f}" if x else "")
+        print(f"| {s} | " + " | ".join(cells) + " |")
+
+    if not args.png:
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        plots = []
+        for i, s in enumerate(settings):
+            data = os.path.join(tmp, f"{i}.dat")
+            with open(data, "w") as f:
+                for t in steps:
+                    x = table.get((s, t))
+                    if x:
+                        f.write(f"{t} {100 * x['mean']} {100 * x['sd']}\n")
+            style = "dashtype 2 lw 2 lc rgb 'black'" if s == "true" else f"lw 2 lc {i + 1} pt {i + 1}"
+            title = "true rules (ceiling)" if s == "true" else s
+            kind = "lines" if s == "true" else "linespoints"
+            plots.append(f"'{data}' using 1:2 with {kind} {style} title '{title}'")
+        script = "\n".join([
+            "set terminal pngcairo size 900,540 font 'DejaVu Sans,11'",
+            f"set output '{os.path.abspath(args.png)}'",
+            f"set title '{args.title}'",
+            "set xlabel 'experiences learned from (random actions)'",
+            "set ylabel 'held-out instances solved (%), mean over runs'",
+            "set yrange [0:100]",
+            f"set xrange [0:{steps[-1] + steps[0] // 2}]",
+            f"set xtics {steps[0]}",
+            "set grid",
+            "set key right bottom",
+            "plot " + ", ".join(plots),
+        ])
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    print(f"\nwrote {args.png}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
