@@ -498,7 +498,7 @@ class ExperimentTest(ServerTest):
         # A task the world cannot have, and an evaluation past the run: 400 naming the member,
         # nothing started.
         _, before = self.server.json("GET", "/api/v1/experiments", expect=200)
-        bad = dict(body, evaluate={"task": "tower:1"})
+        bad = dict(body, evaluate={"task": "tower:1", "every": 5})
         self.expect_error("POST", "/api/v1/experiments", 400, body=bad, field="evaluate.task")
         bad = dict(body, evaluate={"task": "tower:3", "every": 11})
         self.expect_error("POST", "/api/v1/experiments", 400, body=bad, field="evaluate.every")
