@@ -1,5 +1,5 @@
 // Beliefs over states and their propagation through ground rules: the factored frontier of
-// PRADA (Lang & Toussaint 2010, §4.2-4.3; DESIGN.md §9).
+// PRADA (Lang & Toussaint 2010, §4.2-4.3; docs/design.md §9.3).
 //
 // A Belief is one marginal per ground atom of the model's state symbols (GroundModel's flat
 // layout): P(true) for predicates, the expected value and P(defined) for functions. Derived

@@ -1,5 +1,5 @@
 // Ground rules: NID rules instantiated over the objects of a state (Lang & Toussaint 2010,
-// §4.1; DESIGN.md §9), the form both planners reason with.
+// §4.1; docs/design.md §9.2), the form both planners reason with.
 //
 // For every ground action (an action symbol over the state's objects) and every rule of that
 // action symbol, grounding enumerates the bindings of the rule's deictic references — never to

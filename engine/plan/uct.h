@@ -1,4 +1,4 @@
-// UCT over sampled outcomes (Kocsis & Szepesvári 2006; libPRADA's NID_UCT; DESIGN.md §9).
+// UCT over sampled outcomes (Kocsis & Szepesvári 2006; libPRADA's NID_UCT; docs/design.md §9.5).
 //
 // Episodes descend from the current state to the horizon. In each state node (a state at a
 // depth) the actions are the ground actions that some rule uniquely covers there (the default
