@@ -8,7 +8,9 @@ DIR is the --out directory of `rulelab experiment ... --evaluate plan:<task>`; t
 planning.csv (setting,run,step,episodes,successes,mean_steps,plan_ms), prints a Markdown
 table of the success rate per setting and evaluation step (mean ± standard deviation over runs,
 in percent, with the pooled successes / instances) and, with --png, draws the curves with
-gnuplot (pngcairo). The true rules' ceiling (setting "true") is drawn dashed.
+gnuplot (pngcairo). The true rules' ceiling (setting "true") is drawn dashed; the settings'
+points are shifted by at most ±2.5 % of the evaluation interval along x, so that settings with
+equal rates stay visible.
 """
 import argparse
 import collections
@@ -58,23 +60,16 @@ def main():
     steps = sorted({t for _, t in by})
     table = {(s, t): stats(by[(s, t)]) for (s, t) in by}
 
-    print("| setting | " + " | ".join(f"after {t}" for t in steps) + " |")
-    print("|---|" + "---:|" * len(steps))
-    for s in settings:
-        cells = []
-        for t in steps:
-            x = table.get((s, t))
-            cells.append(f"{100 * x['mean']:.1f} ± {100 * x['sd']:.1f} ({x['successes']}/{x['episodes']})" if x else "")
-        print(f"| {s} | " + " | ".join(cells) + " |")
-    print()
-    print("| setting | " + " | ".join(f"steps / ms after {t}" for t in steps) + " |")
-    print("|---|" + "---:|" * len(steps))
-    for s in settings:
-        cells = []
-        for t in steps:
-            x = table.get((s, t))
-            cells.append(f"{x['steps']:.1f} / {x['ms']:.1f}" if x else "")
-        print(f"| {s} | " + " | ".join(cells) + " |")
+    def markdown(header, cell):
+        print("| setting | " + " | ".join(header(t) for t in steps) + " |")
+        print("|---|" + "---:|" * len(steps))
+        for s in settings:
+            print(f"| {s} | " + " | ".join(cell(table[(s, t)]) if (s, t) in table else "" for t in steps) + " |")
+        print()
+
+    markdown(lambda t: f"after {t}",
+             lambda x: f"{100 * x['mean']:.1f} ± {100 * x['sd']:.1f} ({x['successes']}/{x['episodes']})")
+    markdown(lambda t: f"steps / ms after {t}", lambda x: f"{x['steps']:.1f} / {x['ms']:.1f}")
 
     if not args.png:
         return
@@ -86,7 +81,10 @@ def main():
                 for t in steps:
                     x = table.get((s, t))
                     if x:
-                        f.write(f"{t} {100 * x['mean']} {100 * x['sd']}\n")
+                        # Settings that coincide would hide each other: each is shifted a little
+                        # along x (the true rules not), by at most ±2.5 % of the step.
+                        shift = 0 if s == "true" else (i - (len(settings) - 2) / 2) * steps[0] * 0.01
+                        f.write(f"{t + shift} {100 * x['mean']} {100 * x['sd']}\n")
             style = "dashtype 2 lw 2 lc rgb 'black'" if s == "true" else f"lw 2 lc {i + 1} pt {i + 1}"
             title = "true rules (ceiling)" if s == "true" else s
             kind = "lines" if s == "true" else "linespoints"
