@@ -6,11 +6,20 @@ info:
     Sessions in which an agent acts in a world (the Bullet desk world, a rules world, or
     uploaded data) while a learner after Pasula, Zettlemoyer & Kaelbling (2007) turns each
     experience into noisy deictic rules; and experiments comparing the thesis's six learner
-    settings. Errors are always `{"error":{"code","message","field"}}`: 400 malformed JSON,
-    wrong types or unknown members; 401 missing token; 404 unknown resource; 409 busy or at a
-    limit; 413 body too large; 422 meaningful but impossible (an action on an object that does
-    not exist). A rejected request changes nothing. With `--token`, every POST and DELETE needs
-    `Authorization: Bearer <token>`.
+    settings. Errors are always `{"error":{"code","message","field"}}`: 400 malformed JSON
+    (nested deeper than 64 levels, a NUL byte or bytes after the value included), wrong types
+    or unknown members, or bad framing (a Content-Length given twice, a Transfer-Encoding on a
+    request); 401 missing token (with `WWW-Authenticate: Bearer`); 404 unknown resource; 405
+    a method the resource does not take (with `Allow`); 408 the request's headers or body did
+    not arrive within the server's deadlines; 409 busy, at a limit, or a session stored damaged; 411 a POST without
+    Content-Length; 413 body too large; 422 meaningful but impossible (an action on an object
+    that does not exist); 431 too many header lines or header bytes; 503 the database cannot be
+    written, or the server holds its limit of connections or event streams; 507 the database's
+    disk is full. A rejected request changes nothing, and nothing is answered 201 or 202, or
+    shown `done`, before it is committed to the database. Ranges are not served on API
+    routes. With `--token`, every request but `/api/v1/health` needs `Authorization: Bearer
+    <token>` (the dashboard's static files excepted); with `--token` and `--public-read`, only
+    POST and DELETE do.
 servers:
   - url: /
 paths:
@@ -73,6 +82,9 @@ paths:
           application/json:
             schema: {$ref: "#/components/schemas/SessionRequest"}
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
+        "409": {$ref: "#/components/responses/Conflict"}
         "201":
           description: Created; `Location` names it.
           headers:
@@ -98,6 +110,8 @@ paths:
     delete:
       summary: Delete a session and everything stored for it.
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "204": {description: Deleted.}
         "401": {$ref: "#/components/responses/Unauthorized"}
         "404": {$ref: "#/components/responses/NotFound"}
@@ -122,6 +136,8 @@ paths:
                 action: {type: string, example: "grab(61)"}
                 count: {type: integer, minimum: 1}
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "200":
           description: The step was taken.
           content:
@@ -175,10 +191,11 @@ paths:
   /api/v1/sessions/{id}/rules:
     parameters:
       - {$ref: "#/components/parameters/Id"}
-      - {name: format, in: query, schema: {type: string, enum: [json, prada, text], default: json}}
+      - {name: format, in: query, schema: {type: string, enum: [json, prada, text, ppddl], default: json}}
+      - {name: noise, in: query, description: "With `format=ppddl`: the noise outcome as no change or as a dead end (docs/ppddl.md).", schema: {type: string, enum: [nochange, deadend], default: nochange}}
     get:
       summary: The learned rule set.
-      description: JSON; a libPRADA rules file (`format=prada`); or the thesis's notation (`format=text`).
+      description: JSON; a libPRADA rules file (`format=prada`); the thesis's notation (`format=text`); or a PPDDL 1.0 domain with one action schema per rule (`format=ppddl`; 422 naming the symbol and rule when a rule uses what PPDDL 1.0 cannot express).
       responses:
         "200":
           description: The rules.
@@ -205,6 +222,7 @@ paths:
               schema: {type: string}
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
   /api/v1/sessions/{id}/history:
     parameters:
       - {$ref: "#/components/parameters/Id"}
@@ -398,6 +416,8 @@ paths:
           application/json:
             schema: {$ref: "#/components/schemas/ExperimentRequest"}
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "202":
           description: Started; `Location` names it.
           headers:
@@ -438,6 +458,8 @@ paths:
     delete:
       summary: Cancel a running experiment (202), or delete a finished one (204).
       responses:
+        "503": {$ref: "#/components/responses/Unavailable"}
+        "507": {$ref: "#/components/responses/StorageFull"}
         "202":
           description: Cancelling.
           content:
@@ -474,7 +496,7 @@ components:
       description: Malformed JSON, a wrong type, an unknown member or a value out of range.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Unauthorized:
-      description: The server needs a bearer token for changes.
+      description: The server needs a bearer token (for changes; with --token and no --public-read, for reads too).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     NotFound:
       description: No such resource.
@@ -484,6 +506,12 @@ components:
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     TooLarge:
       description: The request body is too large.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Unavailable:
+      description: The database cannot be written (nothing was changed), or a limit of open streams is reached.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    StorageFull:
+      description: The database's disk is full; nothing was changed. The server recovers by itself once there is room.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Unprocessable:
       description: Well-formed, but it cannot be done (an object that does not exist, no experiences left).
@@ -599,9 +627,11 @@ components:
       type: object
       required: [kind]
       properties:
-        kind: {type: string, enum: [desk, rules, data], default: desk}
+        kind: {type: string, enum: [desk, rules, ppddl, data], default: desk}
         scenario: {type: string, description: "desk: thesis, tower or balls", default: thesis}
-        name: {type: string, description: "rules: a built-in world, e.g. slippery"}
+        name: {type: string, description: "rules: a built-in world, e.g. slippery; ppddl: a built-in PPDDL world, e.g. triangle-tireworld"}
+        domain: {type: string, description: "ppddl (without a name): the domain's text (PPDDL 1.0, docs/ppddl.md)"}
+        problem: {type: string, description: "ppddl: with a name, the problem's name (default p01); without, the problem's text (may be left out when the domain's text holds it)"}
         symbols: {type: string, description: "rules, data: a libPRADA symbols file"}
         rules: {type: string, description: "rules: the true rules (a libPRADA rules file)"}
         state: {type: string, description: "rules: the initial state (one state line)"}
@@ -628,6 +658,8 @@ components:
         created: {type: number, description: seconds since the epoch}
         config:
           type: object
+          nullable: true
+          description: null only for a damaged session
           required: [world, learner, seed]
           properties:
             world: {$ref: "#/components/schemas/WorldRequest"}
@@ -640,6 +672,11 @@ components:
         steps_left: {type: integer, minimum: 0, description: "data sessions: uploaded experiences not yet learned"}
         failed: {type: boolean}
         last_step: {$ref: "#/components/schemas/HistoryRecord"}
+        damaged:
+          type: string
+          description: >-
+            The stored session could not be restored (why); it serves no reads (409 damaged)
+            and can be deleted.
     HistoryRecord:
       type: object
       required: [step, action, learn_ms, step_ms, score, experiences_seen, experiences_stored, rules, changed_rules, state_changed]
@@ -662,7 +699,12 @@ components:
         session: {type: string}
         steps: {type: integer}
         done: {type: integer}
-        state: {type: string, enum: [queued, running, done, cancelled, failed]}
+        state:
+          type: string
+          description: >-
+            interrupted: the server stopped or was killed while the job ran; `done` is the
+            number of its steps the session kept.
+          enum: [queued, running, done, cancelled, failed, interrupted]
         error: {type: string}
     ExperimentRequest:
       type: object

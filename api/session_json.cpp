@@ -27,6 +27,7 @@ const char* WorldKindName(WorldKind kind) {
   switch (kind) {
     case WorldKind::kDesk: return "desk";
     case WorldKind::kRules: return "rules";
+    case WorldKind::kPpddl: return "ppddl";
     case WorldKind::kData: return "data";
   }
   return "desk";
@@ -77,6 +78,28 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
       if (!model) return Bad("world.noise", "must be \"flip\" or \"none\"");
       w.noise = *model;
     }
+  } else if (kind == "ppddl") {
+    // A built-in PPDDL world by name (data/worlds/<name>/domain.pddl and <problem>.pddl), or a
+    // domain and a problem given as texts.
+    RULELAB_RETURN_IF_ERROR(allow({"name", "domain", "problem"}));
+    w.kind = WorldKind::kPpddl;
+    w.scenario.clear();
+    if (j.contains("name")) {
+      RULELAB_ASSIGN_OR_RETURN(w.name, GetString(j["name"], "world.name"));
+      if (!SafeName(w.name)) return Bad("world.name", "not a world name");
+      if (j.contains("domain")) return Bad("world.domain", "give either a name or the domain's text");
+      w.problem = "p01";
+      if (j.contains("problem")) {
+        RULELAB_ASSIGN_OR_RETURN(w.problem, GetString(j["problem"], "world.problem"));
+        if (!SafeName(w.problem)) return Bad("world.problem", "not a problem name (e.g. \"p01\")");
+      }
+    } else {
+      if (!j.contains("domain")) return Bad("world.domain", "missing (or give a built-in world's name)");
+      RULELAB_ASSIGN_OR_RETURN(w.domain, GetString(j["domain"], "world.domain"));
+      if (j.contains("problem")) {
+        RULELAB_ASSIGN_OR_RETURN(w.problem, GetString(j["problem"], "world.problem"));
+      }
+    }
   } else if (kind == "data") {
     RULELAB_RETURN_IF_ERROR(allow({"symbols", "experiences"}));
     w.kind = WorldKind::kData;
@@ -93,7 +116,7 @@ Result<WorldRequest> WorldRequestFromJson(const Json& j) {
       return Bad("world.experiences", "expected SASAS text or an array of experiences");
     }
   } else {
-    return Bad("world.kind", "unknown world kind '" + kind + "' (desk, rules or data)");
+    return Bad("world.kind", "unknown world kind '" + kind + "' (desk, rules, ppddl or data)");
   }
   return w;
 }
@@ -163,6 +186,13 @@ Json ToJson(const WorldRequest& w) {
       world["state"] = w.state;
     }
     world["noise"] = NoiseModelName(w.noise);
+  } else if (w.kind == WorldKind::kPpddl) {
+    if (!w.name.empty()) {
+      world["name"] = w.name;
+    } else {
+      world["domain"] = w.domain;
+    }
+    if (!w.problem.empty()) world["problem"] = w.problem;
   } else {
     world["symbols"] = w.symbols;
     world["experiences"] = w.experiences_json.is_array() ? w.experiences_json : Json(w.experiences_text);
@@ -221,7 +251,7 @@ Json ToJson(const HistoryRecord& r) {
 std::string HistoryRecordText(const HistoryRecord& r) { return ToJson(r).dump(); }
 
 Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
-  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  const Json j = check::ParseStored(text);
   try {
     HistoryRecord r;
     r.step = j.at("step").get<int64_t>();
@@ -265,13 +295,13 @@ std::string SessionRequestText(const SessionRequest& r) { return ToJson(r).dump(
 std::string ExperienceText(const Vocabulary& v, const Experience& e) { return ToJson(v, e).dump(); }
 
 Result<Experience> ExperienceFromText(const Vocabulary& v, std::string_view text, const std::string& path) {
-  return ExperienceFromJson(v, Json::parse(text, nullptr, /*allow_exceptions=*/false), path);
+  return ExperienceFromJson(v, check::ParseStored(text), path);
 }
 
 std::string RngStateText(const Rng::State& s) { return Json{s[0], s[1], s[2], s[3]}.dump(); }
 
 Result<Rng::State> RngStateFromText(std::string_view text) {
-  const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  const Json j = check::ParseStored(text);
   Rng::State s{};
   if (!j.is_array() || j.size() != 4) return Error::Internal("stored generator state is malformed");
   for (size_t i = 0; i < 4; ++i) {

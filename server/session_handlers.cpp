@@ -3,6 +3,8 @@
 
 #include "api/server_json.h"
 #include "engine/formats/prada_experiences.h"
+#include "engine/formats/ppddl_export.h"
+#include "engine/formats/ppddl_writer.h"
 #include "engine/formats/prada_rules.h"
 #include "engine/logic/facts.h"
 #include "server/handlers.h"
@@ -29,31 +31,50 @@ std::string HistoryCsv(const std::vector<HistoryRecord>& history) {
 
 std::shared_ptr<Session> SessionOr404(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto session = s.sessions.Find(req.matches[1]);
-  if (!session) SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
-  return session;
+  if (session) return session;
+  if (auto why = s.sessions.Damaged(req.matches[1])) {
+    SendError(res, 409, "damaged",
+              "session '" + std::string(req.matches[1]) + "' is stored damaged and cannot be read (" + *why +
+                  "); delete it");
+  } else {
+    SendError(res, 404, "not_found", "no session '" + std::string(req.matches[1]) + "'");
+  }
+  return nullptr;
 }
 
 void CreateSession(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto request = api::SessionRequestFromBody(req.body);
   if (!request.ok()) return SendError(res, request.error());
   auto session = s.sessions.Create(request.value());
+  if (!session.ok() && IsSessionLimit(session.error())) {
+    return SendError(res, 409, "too_many_sessions", session.error().message());
+  }
   if (!session.ok()) return SendError(res, session.error());
   res.set_header("Location", "/api/v1/sessions/" + session.value()->id());
   SendJson(res, 201, api::SessionBody(Summary(*session.value())));
 }
 
 void ListSessions(Services& s, const httplib::Request&, httplib::Response& res) {
-  const auto sessions = s.sessions.All();  // alive while their summaries are written
-  std::vector<api::SessionSummary> all;
-  for (const auto& session : sessions) all.push_back(Summary(*session));
-  SendJson(res, 200, api::SessionListBody(all));
+  std::vector<std::shared_ptr<Session>> alive;  // while their summaries are written
+  SendJson(res, 200, api::SessionListBody(s.sessions.Summaries(&alive)));
 }
 
 void GetSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (s.sessions.Damaged(req.matches[1])) {
+    std::vector<std::shared_ptr<Session>> alive;
+    for (const auto& summary : s.sessions.Summaries(&alive)) {
+      if (summary.id == req.matches[1]) return SendJson(res, 200, api::SessionBody(summary));
+    }
+  }
   if (auto session = SessionOr404(s, req, res)) SendJson(res, 200, api::SessionBody(Summary(*session)));
 }
 
 void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  if (s.sessions.Damaged(req.matches[1])) {
+    if (Status st = s.sessions.DeleteDamaged(req.matches[1]); !st.ok()) return SendError(res, st.error());
+    res.status = 204;
+    return;
+  }
   auto session = SessionOr404(s, req, res);
   if (!session) return;
   if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is stepping; cancel its job first");
@@ -62,6 +83,7 @@ void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& 
     return SendError(res, st.error());
   }
   s.events.Publish("session:" + session->id(), "deleted", api::SessionDeletedEvent(session->id()));
+  s.events.CloseTopic("session:" + session->id());  // its streams end after "deleted"
   res.status = 204;
 }
 
@@ -81,16 +103,26 @@ void PostSteps(Services& s, const httplib::Request& req, httplib::Response& res)
     return SendError(res, Error::Semantic("count: only " + std::to_string(*left) +
                                               " uploaded experiences are left to learn", "count"));
   }
-  if (session->failed()) return SendError(res, 409, "failed", "the session could not be saved earlier and is read-only");
   if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is already stepping");
+  if (session->failed()) {
+    // Its last step was not saved: continue from what the store holds (as a restart would).
+    auto fresh = s.sessions.Reload(session);
+    if (!fresh.ok()) {
+      session->EndStep();
+      return SendError(res, fresh.error());
+    }
+    session = std::move(fresh).value();
+    if (!session->TryBeginStep()) return SendError(res, 409, "busy", "the session is already stepping");
+  }
   if (count == 1) {
     auto r = s.jobs.StepNow(session, action);
     if (!r.ok()) return SendError(res, r.error());
     return SendJson(res, 200, api::StepBody(r.value()));
   }
   auto job = s.jobs.Start(session, count);
-  res.set_header("Location", "/api/v1/jobs/" + job->id());
-  SendJson(res, 202, api::JobBody(job->Status()));
+  if (!job.ok()) return SendError(res, job.error());
+  res.set_header("Location", "/api/v1/jobs/" + job.value()->id());
+  SendJson(res, 202, api::JobBody(job.value()->Status()));
 }
 
 void GetState(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -108,11 +140,24 @@ void GetState(Services& s, const httplib::Request& req, httplib::Response& res) 
 void GetRules(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto session = SessionOr404(s, req, res);
   if (!session) return;
-  auto format = FormatParam(req, {"json", "prada", "text"});
+  auto format = FormatParam(req, {"json", "prada", "text", "ppddl"});
   if (!format.ok()) return SendError(res, format.error());
   const Vocabulary& v = session->vocabulary();
   const Session::PublishedRules published = session->RulesWithStep();
   if (format.value() == "prada") return res.set_content(prada::WriteRules(v, published.rules), "text/plain");
+  if (format.value() == "ppddl") {
+    // The rules as a PPDDL domain (docs/ppddl.md, "Export"); `noise` maps the noise outcome.
+    const std::string noise = Param(req, "noise", "nochange");
+    const auto mapping = ppddl::ParseNoiseMapping(noise);
+    if (!mapping) return SendError(res, Error::InvalidArgument("noise: must be one of nochange, deadend", "noise"));
+    ppddl::ExportOptions options;
+    options.noise = *mapping;
+    options.domain_name = "rulelab-" + session->id();
+    auto exported = ppddl::ExportPpddl(v, published.rules, options);
+    // What PPDDL 1.0 cannot say (a transitive closure, a count, a sum in a rule) is 422.
+    if (!exported.ok()) return SendError(res, Error::Semantic(exported.error().message(), "format"));
+    return res.set_content(ppddl::WriteDomain(exported.value().domain), "text/plain");
+  }
   if (format.value() == "text") return res.set_content(FormatRuleSet(v, published.rules), "text/plain");
   SendJson(res, 200, api::RulesBody(published.step, v, published.rules, published.changed));
 }

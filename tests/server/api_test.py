@@ -159,6 +159,19 @@ class SessionTest(ServerTest):
         self.assertTrue(prada.decode().startswith("#rules = "))
         status, _, thesis = self.server.request("GET", f"/api/v1/sessions/{sid}/rules?format=text")
         self.assertIn("<noise>", thesis.decode())
+        # The rules as a PPDDL domain: one action schema per rule, the noise mass as chosen.
+        for noise, marker in (("nochange", None), ("deadend", "(dead)")):
+            status, _, domain = self.server.request("GET", f"/api/v1/sessions/{sid}/rules?format=ppddl&noise={noise}")
+            self.assertEqual(status, 200, domain)
+            text = domain.decode()
+            self.assertTrue(text.startswith(f"(define (domain rulelab-{sid})"), text[:80])
+            self.assertGreaterEqual(text.count("(:action "), len(rules["rules"]))
+            self.assertIn(":probabilistic-effects", text)
+            if marker:
+                self.assertIn(marker, text)
+        status, _, body = self.server.request("GET", f"/api/v1/sessions/{sid}/rules?format=ppddl&noise=sometimes")
+        self.assertEqual(status, 400)
+        self.assertIn("noise", json.loads(body)["error"]["message"])
         status, _, csv = self.server.request("GET", f"/api/v1/sessions/{sid}/history?format=csv")
         lines = csv.decode().strip().splitlines()
         self.assertEqual(lines[0], "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules")
@@ -209,6 +222,28 @@ class SessionTest(ServerTest):
         bad = dict(w, rules="ACTION:\n  grab(X)\nCONTEXT:\n  wobbly(X)\nOUTCOMES:\n  1 <noise>\n")
         err = self.expect_error("POST", "/api/v1/sessions", 400, body={"world": bad})
         self.assertIn("wobbly", err["error"]["message"])
+
+
+class PpddlWorldTest(ServerTest):
+    def test_a_ppddl_world_by_name_and_from_texts(self):
+        # A built-in PPDDL world (data/worlds/<name>) and the same files uploaded step alike.
+        named = self.create({"world": {"kind": "ppddl", "name": "triangle-tireworld", "problem": "p01"}, "seed": 4})
+        domain = read_file("data", "worlds", "triangle-tireworld", "domain.pddl")
+        problem = read_file("data", "worlds", "triangle-tireworld", "p01.pddl")
+        uploaded = self.create({"world": {"kind": "ppddl", "domain": domain, "problem": problem}, "seed": 4})
+        for sid in (named, uploaded):
+            self.server.wait_job(self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {"count": 15}, expect=202)[1]["job"]["id"])
+        texts = [self.server.request("GET", f"/api/v1/sessions/{sid}/experiences?format=prada")[2] for sid in (named, uploaded)]
+        self.assertEqual(texts[0], texts[1])
+        _, s = self.server.json("GET", f"/api/v1/sessions/{named}", expect=200)
+        self.assertEqual(s["config"]["world"], {"kind": "ppddl", "name": "triangle-tireworld", "problem": "p01"})
+        # Errors name the member; nothing is created.
+        before = len(self.server.json("GET", "/api/v1/sessions")[1]["sessions"])
+        self.expect_error("POST", "/api/v1/sessions", 422, body={"world": {"kind": "ppddl", "name": "mars"}}, field="world.name")
+        self.expect_error("POST", "/api/v1/sessions", 400, body={"world": {"kind": "ppddl", "name": "x", "problem": "../p01"}}, field="world.problem")
+        _, _, body = self.server.request("POST", "/api/v1/sessions", body={"world": {"kind": "ppddl", "domain": domain[:200], "problem": problem}})
+        self.assertIn("world.domain:", json.loads(body)["error"]["message"])
+        self.assertEqual(len(self.server.json("GET", "/api/v1/sessions")[1]["sessions"]), before)
 
 
 class DeskTest(ServerTest):
@@ -298,7 +333,7 @@ class ErrorTest(ServerTest):
 
 
 class SecurityTest(unittest.TestCase):
-    def test_token_guards_changes_but_not_reads(self):
+    def test_token_guards_changes(self):
         server = Server(token="s3cret")
         try:
             status, _, content = server.request("POST", "/api/v1/sessions", body=SLIPPERY,
@@ -308,7 +343,8 @@ class SecurityTest(unittest.TestCase):
             status, _, _ = server.request("POST", "/api/v1/sessions", body=SLIPPERY, headers={"Authorization": ""})
             self.assertEqual(status, 401)
             status, body = server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)  # sends the token
-            status, _, _ = server.request("GET", f"/api/v1/sessions/{body['id']}")
+            status, _, _ = server.request("GET", f"/api/v1/sessions/{body['id']}",
+                                          headers={"Authorization": "Bearer s3cret"})
             self.assertEqual(status, 200)
             status, _, _ = server.request("DELETE", f"/api/v1/sessions/{body['id']}", headers={"Authorization": "x"})
             self.assertEqual(status, 401)
