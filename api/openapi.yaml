@@ -726,7 +726,7 @@ components:
       additionalProperties: false
       required: [task]
       description: >-
-        Planning success as a measure (docs/design.md §9.6): every `every` steps of a run, each
+        Planning success as a measure (docs/design.md §9.8): every `every` steps of a run, each
         setting's current rules plan on `episodes` held-out instances of `task`, the same
         instances for every setting of the run, and the world's true rules (where it has them:
         rules and PPDDL worlds) on the same instances, recorded as setting "true". At most

@@ -1,9 +1,9 @@
 // Planning success as an experiment's measure (issue 12, item 4: `rulelab experiment
-// --evaluate plan:<task>`; docs/design.md §9.6, docs/planning.md).
+// --evaluate plan:<task>`; docs/design.md §9.8, docs/planning.md).
 //
 // The thesis (§5) judges each setting's rules by their score alone. This adds what the rules
 // are for: every `every` steps of a run, each setting's current rules plan (plan::Agent, no
-// learning, docs/design.md §9.5) on `episodes` held-out task instances, and the run records how
+// learning, docs/design.md §9.7) on `episodes` held-out task instances, and the run records how
 // many were solved. The instances of run r are drawn from one seed, EvaluationSeed(run seed):
 // every setting, and every evaluation step, of that run faces the same instances (paired).
 // Where the world has true rules (a rules or PPDDL world), they plan on the same instances
