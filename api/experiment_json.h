@@ -4,11 +4,16 @@
 //
 // Request: {"world":{...as for a session...},"settings":"all"|["batch",...],"runs":50,
 //           "steps":100,"seed":1,"learner":{...learner parameters, but no seed...},
-//           "held_out":{"trajectories":20,"steps":25,"every":10}}
-// every member optional (the defaults shown; the learner's defaults are LearnerParameters';
-// without "held_out", no held-out metrics; in it "every" is optional, default 10).
+//           "held_out":{"trajectories":20,"steps":25,"every":10},
+//           "evaluate":{"task":"tower:3","every":25,"episodes":10,"max_steps":20,
+//                       "planner":"prada","horizon":4,"samples":500,"true_rules":true}}
+// every member optional (the defaults shown; the learner's defaults are LearnerParameters');
+// without "held_out", no held-out metrics (in it "every" is optional, default 10); without
+// "evaluate" no planning is evaluated. In "evaluate" only "task" is required; the planner's
+// budget is in samples, so that the figures repeat (engine/plan/planner.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +27,13 @@ namespace rulelab::api {
 inline constexpr int kMaxExperimentRuns = 200;
 inline constexpr int kMaxExperimentSteps = 1000;
 inline constexpr int kMaxHeldOutTrajectories = 200;
+inline constexpr int kMaxEvaluationEpisodes = 100;
+inline constexpr int kMaxEvaluationSteps = 100;     // max_steps
+inline constexpr int kMaxEvaluationSamples = 5000;
+inline constexpr int kMaxEvaluationHorizon = 20;
+// Planner calls the evaluation may make at most: runs × (settings + 1) × evaluations ×
+// episodes × max_steps, so that one request cannot occupy the workers for days.
+inline constexpr long long kMaxEvaluationDecisions = 1000000;
 
 struct ExperimentRequest {
   WorldRequest world;
@@ -31,6 +43,7 @@ struct ExperimentRequest {
   uint64_t seed = 1;
   learn::LearnerParameters learner;  // its seed, mode and reduction are set per run and setting
   HeldOutSpec held_out;              // none unless asked for
+  std::optional<PlanningEvaluationSpec> evaluate;
 };
 
 // Strict, as the other requests; the settings' names are checked by ValidateSpec.
@@ -46,8 +59,12 @@ ExperimentSpec ToExperimentSpec(const ExperimentRequest& r);
 // {"settings":[...],"runs","steps","seed","seconds","cancelled",
 //  "summary":{"<setting>":[{"step","mean_seconds","sd_seconds","mean_score","sd_score",
 //                           "mean_experiences_stored","mean_rules"
-//                           [,"mean_held_out_log_likelihood"][,"mean_variational_distance"]}...]}}
-// the held-out means on the steps they were measured (rules worlds only: the distance)
+//                           [,"mean_held_out_log_likelihood"][,"mean_variational_distance"]}...]}
+//  [,"planning":{"task","every","episodes","max_steps","planner",
+//                "curve":{"<setting>"|"true":[{"step","runs","mean_success_rate",
+//                         "sd_success_rate","mean_steps","mean_plan_ms"}...]}}]}
+// the held-out means on the steps they were measured (rules worlds only: the distance);
+// "planning" when the experiment evaluated planning; "true" for the world's true rules.
 Json SummaryJson(const ExperimentResult& r);
 std::string SummaryText(const ExperimentResult& r);
 

@@ -37,6 +37,7 @@ Status ValidateSpec(const ExperimentSpec& spec) {
   if (h.trajectories < 0) return Error::InvalidArgument("held_out.trajectories must not be negative", "held_out.trajectories");
   if (h.trajectories > 0 && h.steps < 1) return Error::InvalidArgument("held_out.steps must be at least 1", "held_out.steps");
   if (h.every < 1) return Error::InvalidArgument("held_out.every must be at least 1", "held_out.every");
+  if (spec.evaluate) return ValidatePlanningSpec(*spec.evaluate, spec.steps);
   return Status::Ok();
 }
 
@@ -46,7 +47,6 @@ bool MeasuresHeldOut(const ExperimentSpec& spec, int step) {
 
 namespace {
 
-// One run: its trajectory, then every setting learning along it.
 // The held-out experiences and their judge, made once per experiment. The world they came
 // from is kept: the metrics refer to its vocabulary.
 struct HeldOut {
@@ -72,9 +72,16 @@ Result<HeldOut> MakeHeldOut(const ExperimentSpec& spec, const WorldFactory& make
   return h;
 }
 
+// One run: its trajectory, then every setting learning along it; with spec.evaluate, the
+// planning records of the run go to `planning`.
 Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFactory& make_world, int run,
-                                       const learn::HeldOutMetrics* held_out, const std::atomic<bool>* cancel) {
+                                       const learn::HeldOutMetrics* held_out, const std::atomic<bool>* cancel,
+                                       std::vector<PlanningRecord>& planning) {
   RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<World> world, make_world());
+  std::unique_ptr<PlanningEvaluator> evaluator;
+  if (spec.evaluate) {
+    RULELAB_ASSIGN_OR_RETURN(evaluator, MakePlanningEvaluator(*spec.evaluate, make_world, *world, RunSeed(spec.seed, run)));
+  }
   Rng rng(RunSeed(spec.seed, run));
   std::vector<Experience> trajectory;
   trajectory.reserve(static_cast<size_t>(spec.steps));
@@ -110,7 +117,13 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
         records.back().held_out_log_likelihood = m.held_out_log_likelihood;
         records.back().variational_distance = m.variational_distance;
       }
+      if (evaluator && (t + 1) % spec.evaluate->every == 0) {
+        RULELAB_RETURN_IF_ERROR(EvaluateStep(*evaluator, learner.rules(), static_cast<int>(s), run, t + 1, planning));
+      }
     }
+  }
+  if (evaluator && evaluator->true_rules() && !(cancel && cancel->load())) {
+    RULELAB_RETURN_IF_ERROR(EvaluateTrueRules(*evaluator, run, spec.steps, planning));
   }
   return records;
 }
@@ -126,6 +139,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
   ExperimentResult result;
   result.spec = spec;
   std::vector<std::vector<StepRecord>> per_run(static_cast<size_t>(spec.runs));
+  std::vector<std::vector<PlanningRecord>> planning_per_run(static_cast<size_t>(spec.runs));
   std::atomic<int> next{0};
   std::mutex error_mutex;
   std::optional<Error> error;
@@ -138,13 +152,15 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         std::lock_guard<std::mutex> lock(error_mutex);
         if (error) return;
       }
-      auto records = RunOne(spec, make_world, run, metrics, cancel);
+      std::vector<PlanningRecord> planning;
+      auto records = RunOne(spec, make_world, run, metrics, cancel, planning);
       if (!records.ok()) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = records.error();
         return;
       }
       per_run[static_cast<size_t>(run)] = std::move(records).value();
+      planning_per_run[static_cast<size_t>(run)] = std::move(planning);
       if (progress) {
         const int done = progress->runs_done.fetch_add(1) + 1;
         if (progress->on_run) progress->on_run(done);
@@ -166,6 +182,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
       }
     }
   }
+  result.planning = OrderPlanningRecords(spec.settings.size(), planning_per_run);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/experiment/planning_evaluation.h"
 #include "engine/learn/learner.h"
 #include "engine/world/world.h"
 
@@ -37,6 +38,8 @@ struct ExperimentSpec {
   int jobs = 1;                           // runs learned in parallel
   learn::LearnerParameters learner;       // mode and reduction are set per setting
   HeldOutSpec held_out;
+  // Planning success every few steps (planning_evaluation.h); none when empty.
+  std::optional<PlanningEvaluationSpec> evaluate;
 };
 
 // One learning step of one setting in one run.
@@ -66,6 +69,7 @@ struct SummaryPoint {
 struct ExperimentResult {
   ExperimentSpec spec;
   std::vector<StepRecord> records;  // ordered by setting, run, step
+  std::vector<PlanningRecord> planning;  // with `evaluate`: by setting (the true rules last), run, step
   bool cancelled = false;
   double seconds = 0;               // wall time of the whole experiment
 
