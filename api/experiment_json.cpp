@@ -37,6 +37,8 @@ Result<HeldOutSpec> HeldOutFromJson(const Json& v) {
     RULELAB_ASSIGN_OR_RETURN(h.every, Count(v["every"], "held_out.every", kMaxExperimentSteps));
   }
   return h;
+}
+
 Result<PlanningEvaluationSpec> EvaluateFromJson(const Json& j) {
   const std::string path = "evaluate";
   RULELAB_RETURN_IF_ERROR(CheckObject(j, path,

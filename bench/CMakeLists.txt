@@ -17,7 +17,7 @@ target_link_libraries(learn_scaling PRIVATE rulelab_engine)
 add_executable(learn_truth learn_truth.cpp)
 target_link_libraries(learn_truth PRIVATE rulelab_engine)
 add_executable(learn_agreement learn_agreement.cpp)
-target_link_libraries(learn_agreement PRIVATE rulelab_api rulelab_engine)
+target_link_libraries(learn_agreement PRIVATE rulelab_api rulelab_worlds rulelab_desk_physics rulelab_engine)
 
 add_executable(long_run long_run.cpp)
 target_link_libraries(long_run PRIVATE rulelab_engine)

@@ -14,7 +14,7 @@
 #include "bench/learner_options.h"
 #include "engine/experiment/experiment.h"
 #include "engine/world/rules_world.h"
-#include "engine/world/world_factory.h"
+#include "engine/worlds/world_factory.h"
 
 int main(int argc, char** argv) {
   using namespace rulelab;

@@ -17,7 +17,10 @@ RulesWorldDescription Slippery() {
   const std::string dir = std::string(RULELAB_SOURCE_DIR) + "/data/worlds/slippery/";
   auto d = LoadRulesWorld(dir + "symbols.dat", dir + "rules.dat", dir + "state.dat");
   EXPECT_TRUE(d.ok()) << d.error().message();
-  return d.ok() ? std::move(d).value() : RulesWorldDescription{};
+  if (!d.ok()) return RulesWorldDescription{};
+  // The figures below are of flip noise (docs/planning.md), not the world's declared noise.
+  d.value().noise = NoiseModel::kFlipLiteral;
+  return std::move(d).value();
 }
 
 WorldFactory SlipperyFactory() {
