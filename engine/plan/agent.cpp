@@ -40,8 +40,16 @@ const char* DecisionKindName(DecisionKind k) {
     case DecisionKind::kPlanned: return "planned";
     case DecisionKind::kExplore: return "explore";
     case DecisionKind::kNoPlan: return "no-plan";
+    case DecisionKind::kGiven: return "given";
   }
   return "?";
+}
+
+std::optional<DecisionKind> ParseDecisionKind(const std::string& name) {
+  for (DecisionKind k : {DecisionKind::kPlanned, DecisionKind::kExplore, DecisionKind::kNoPlan, DecisionKind::kGiven}) {
+    if (name == DecisionKindName(k)) return k;
+  }
+  return std::nullopt;
 }
 
 Agent::Agent(MakeWorld make_world, const TaskGenerator& tasks, Planner& planner, learn::Learner* learner,
@@ -107,37 +115,70 @@ Status Agent::BeginEpisode() {
                           std::to_string(params_.reset_attempts) + " shuffles");
 }
 
-Result<StepRecord> Agent::Step() {
+Status Agent::Start() {
+  if (!running_) RULELAB_RETURN_IF_ERROR(BeginEpisode());
+  return Status::Ok();
+}
+
+Result<StepRecord> Agent::Step(const std::optional<GroundAtom>& given) { return TakeStep(given, nullptr); }
+
+Result<StepRecord> Agent::Replay(const TakenStep& taken) {
+  if (taken.decision == DecisionKind::kGiven) return TakeStep(taken.action, nullptr);
+  return TakeStep(std::nullopt, &taken);
+}
+
+Result<StepRecord> Agent::TakeStep(const std::optional<GroundAtom>& given, const TakenStep* replay) {
   if (!running_) RULELAB_RETURN_IF_ERROR(BeginEpisode());
   StepRecord r;
   r.episode = episode_.index;
   r.step = episode_.steps + 1;
-  const bool explore = steps_taken_ < static_cast<uint64_t>(params_.random_steps) ||
-                       (params_.epsilon > 0 && act_rng_.Bernoulli(params_.epsilon));
-  bool have_action = false;
-  if (!explore) {
-    const uint64_t seed = MixSeed(EpisodeSeed(params_.seed, episode_.index, kPlan), static_cast<uint64_t>(r.step));
-    const double cpu0 = ThreadCpuSeconds();
-    RULELAB_ASSIGN_OR_RETURN(PlanResult plan, planner_->Plan(world_->state(), task_, seed, hint_));
-    r.plan_cpu_seconds = ThreadCpuSeconds() - cpu0;
-    episode_.plan_cpu_seconds.push_back(r.plan_cpu_seconds);
-    r.plan_seconds = plan.stats.seconds;
-    r.value = plan.value;
-    r.reason = plan.reason;
-    r.plan = plan.plan;
-    episode_.plan_seconds.push_back(plan.stats.seconds);
-    if (plan.action) {
-      r.action = *plan.action;
-      r.decision = DecisionKind::kPlanned;
-      have_action = true;
-    }
-  }
-  hint_.clear();
-  if (have_action) {
-    hint_ = r.plan;
+  auto mismatch = [&](const std::string& what) {
+    return Error::Internal("episode " + std::to_string(r.episode) + ", step " + std::to_string(r.step) +
+                           ": the recorded step does not replay: " + what);
+  };
+  if (given) {
+    r.decision = DecisionKind::kGiven;
+    r.action = *given;
+    hint_.clear();
   } else {
-    r.decision = explore ? DecisionKind::kExplore : DecisionKind::kNoPlan;
-    r.action = world_->RandomAction(act_rng_);
+    const bool explore = steps_taken_ < static_cast<uint64_t>(params_.random_steps) ||
+                         (params_.epsilon > 0 && act_rng_.Bernoulli(params_.epsilon));
+    if (replay && explore != (replay->decision == DecisionKind::kExplore)) return mismatch("the exploration draw differs");
+    bool have_action = false;
+    if (!explore && replay) {
+      // The planner is not called again: its decision was recorded.
+      if (replay->decision == DecisionKind::kPlanned) {
+        r.plan = replay->plan;
+        r.action = replay->action;
+        have_action = true;
+      }
+    } else if (!explore) {
+      const uint64_t seed = MixSeed(EpisodeSeed(params_.seed, episode_.index, kPlan), static_cast<uint64_t>(r.step));
+      const double cpu0 = ThreadCpuSeconds();
+      RULELAB_ASSIGN_OR_RETURN(PlanResult plan, planner_->Plan(world_->state(), task_, seed, hint_));
+      r.plan_cpu_seconds = ThreadCpuSeconds() - cpu0;
+      episode_.plan_cpu_seconds.push_back(r.plan_cpu_seconds);
+      r.plan_seconds = plan.stats.seconds;
+      r.value = plan.value;
+      r.reason = plan.reason;
+      r.plan = plan.plan;
+      episode_.plan_seconds.push_back(plan.stats.seconds);
+      if (plan.action) {
+        r.action = *plan.action;
+        have_action = true;
+      }
+    }
+    hint_.clear();
+    if (have_action) {
+      r.decision = DecisionKind::kPlanned;
+      hint_ = r.plan;
+    } else {
+      r.decision = explore ? DecisionKind::kExplore : DecisionKind::kNoPlan;
+      r.action = world_->RandomAction(act_rng_);
+      if (replay && (replay->decision != r.decision || !(replay->action == r.action))) {
+        return mismatch("the random action differs");
+      }
+    }
   }
   RULELAB_ASSIGN_OR_RETURN(r.experience, world_->Step(r.action, act_rng_));
   ++steps_taken_;

@@ -57,8 +57,18 @@ enum class DecisionKind : uint8_t {
   kPlanned,    // the planner's action
   kExplore,    // random: within random_steps, or by epsilon
   kNoPlan,     // random, because the planner had no action (see StepRecord::reason)
+  kGiven,      // the caller's action (Agent::Step with an action): no planner call, no draw
 };
-const char* DecisionKindName(DecisionKind k);  // "planned", "explore", "no-plan"
+const char* DecisionKindName(DecisionKind k);  // "planned", "explore", "no-plan", "given"
+std::optional<DecisionKind> ParseDecisionKind(const std::string& name);
+
+// A step as it was taken, for Agent::Replay: what was decided, the action, and the plan
+// (which becomes the next decision's hint when the decision was kPlanned).
+struct TakenStep {
+  DecisionKind decision = DecisionKind::kPlanned;
+  GroundAtom action;
+  std::vector<GroundAtom> plan;
+};
 
 struct StepRecord {
   int episode = 0;
@@ -94,8 +104,19 @@ class Agent {
   Agent(MakeWorld make_world, const TaskGenerator& tasks, Planner& planner, learn::Learner* learner,
         AgentParameters params);
 
-  // One step, starting the next episode first when none is running.
-  Result<StepRecord> Step();
+  // One step, starting the next episode first when none is running. With `given`, that action
+  // is taken (decision kGiven) and nothing is drawn or planned for it.
+  Result<StepRecord> Step(const std::optional<GroundAtom>& given = std::nullopt);
+  // Takes a step recorded earlier (the session's restore): the same episode starts, the same
+  // random draws, the same world step, but no planner call: `taken` says what was decided.
+  // Replaying an agent's steps in order from a fresh agent with the same parameters leaves it
+  // exactly as the original (world, generators, hint, episode in progress). Fails, changing
+  // nothing further, when a step does not fit (a random draw that gives another action, an
+  // exploration decision that does not recur): the records are not this agent's.
+  Result<StepRecord> Replay(const TakenStep& taken);
+  // Begins the next episode when none is running (Step does it too): its world and task exist
+  // from then on. Fails as Step does when no task can be drawn.
+  Status Start();
   // Steps until the current (or next) episode is over; returns its record.
   Result<EpisodeRecord> RunEpisode();
 
@@ -108,6 +129,7 @@ class Agent {
 
  private:
   Status BeginEpisode();
+  Result<StepRecord> TakeStep(const std::optional<GroundAtom>& given, const TakenStep* replay);
 
   MakeWorld make_world_;
   const TaskGenerator* tasks_;

@@ -149,5 +149,49 @@ TEST(Agent, BadParametersAreNamed) {
   EXPECT_EQ(ValidateParameters(p).error().field(), "epsilon");
 }
 
+TEST(Agent, ReplayingTheTakenStepsContinuesBitForBit) {
+  // A session's restore: a fresh agent replays the steps taken (planned, explored, given)
+  // without planning, then plans on exactly as the original does.
+  SlipperyAgent a_setup, b_setup;
+  a_setup.params.epsilon = b_setup.params.epsilon = 0.3;
+  a_setup.params.random_steps = b_setup.params.random_steps = 2;
+  Agent a(a_setup.make, *a_setup.tasks, *a_setup.planner, nullptr, a_setup.params);
+  std::vector<TakenStep> taken;
+  for (int i = 0; i < 25; ++i) {
+    std::optional<GroundAtom> given;
+    if (i == 7) given = a.world()->Actions().front();
+    auto r = a.Step(given);
+    ASSERT_OK(r);
+    taken.push_back({r.value().decision, r.value().action, r.value().plan});
+  }
+  Agent b(b_setup.make, *b_setup.tasks, *b_setup.planner, nullptr, b_setup.params);
+  for (const TakenStep& t : taken) ASSERT_OK(b.Replay(t));
+  EXPECT_EQ(a.world()->state(), b.world()->state());
+  EXPECT_EQ(a.steps_taken(), b.steps_taken());
+  for (int i = 0; i < 15; ++i) {
+    auto ra = a.Step();
+    auto rb = b.Step();
+    ASSERT_OK(ra);
+    ASSERT_OK(rb);
+    EXPECT_EQ(ra.value().decision, rb.value().decision);
+    EXPECT_EQ(ra.value().action, rb.value().action);
+    EXPECT_EQ(ra.value().plan, rb.value().plan);
+    EXPECT_EQ(ra.value().experience.post, rb.value().experience.post);
+  }
+  EXPECT_EQ(a.finished().size(), b.finished().size());
+  // A step that is not the agent's own fails to replay.
+  Agent c(b_setup.make, *b_setup.tasks, *b_setup.planner, nullptr, b_setup.params);
+  TakenStep wrong = taken.front();
+  wrong.decision = DecisionKind::kPlanned;
+  EXPECT_FALSE(c.Replay(wrong).ok());
+}
+
+TEST(Agent, DecisionKindsHaveNames) {
+  for (DecisionKind k : {DecisionKind::kPlanned, DecisionKind::kExplore, DecisionKind::kNoPlan, DecisionKind::kGiven}) {
+    EXPECT_EQ(ParseDecisionKind(DecisionKindName(k)), k);
+  }
+  EXPECT_FALSE(ParseDecisionKind("random").has_value());
+}
+
 }  // namespace
 }  // namespace rulelab::plan
