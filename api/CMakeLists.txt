@@ -6,8 +6,9 @@ add_library(rulelab_api
   learner_json.cpp
   world_spec.cpp
   session_json.cpp
+  plan_json.cpp
   server_json.cpp
   base64.cpp
   scenario_json.cpp
 )
-rulelab_layer(rulelab_api USES rulelab_engine rulelab_desk rulelab_worlds nlohmann_json::nlohmann_json)
+rulelab_layer(rulelab_api USES rulelab_engine rulelab_plan rulelab_desk rulelab_worlds nlohmann_json::nlohmann_json)

@@ -332,6 +332,98 @@ paths:
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
         "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/sessions/{id}/plan:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    post:
+      summary: A plan for a goal in the session's current state with its current rules, without acting.
+      description: |
+        `{"goal":"on(61 62) on(62 63)"}` plans for that goal (ground literals, `-` negates);
+        `{}` for a planning session's current task. `planner`, `horizon`, `samples` and `seed`
+        override the session's policy (or the planner's defaults; the seed defaults to the
+        session's). Same request, same state and rules: the same plan. Runs on the step workers.
+        Nothing is acted or stored. A goal that cannot be parsed is 400; one that names an
+        unknown symbol or object, has the wrong number of arguments, contradicts itself or (in a
+        rules world) asks for a literal no true rule can change is 422, naming the literal.
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/PlanRequest"}
+      responses:
+        "200":
+          description: The plan (its action null when the rules offer none, with the reason).
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Plan"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/sessions/{id}/episodes:
+    parameters: [{$ref: "#/components/parameters/Id"}]
+    get:
+      summary: A planning session's episodes (the running one last), with their success.
+      description: |
+        Each episode is a task instance from the session's policy, acted on until its goal holds
+        or its step limit is reached; the next one begins at once (its task shows before its first
+        step). A random session has none. `successes`, `success_rate` and `mean_steps` are over
+        the finished episodes (null rate and mean when none has finished).
+      responses:
+        "200":
+          description: The episodes.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [policy, episodes, finished, successes, success_rate, mean_steps]
+                properties:
+                  policy: {type: string, enum: [random, plan]}
+                  episodes:
+                    type: array
+                    items: {$ref: "#/components/schemas/Episode"}
+                  finished: {type: integer, minimum: 0}
+                  successes: {type: integer, minimum: 0}
+                  success_rate: {type: number, minimum: 0, maximum: 1, nullable: true}
+                  mean_steps: {type: number, minimum: 0, nullable: true}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/episodes/{episode}/replay:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: episode, in: path, required: true, schema: {type: integer, minimum: 0}}
+      - {name: width, in: query, schema: {type: integer, minimum: 64, maximum: 1920, default: 640}}
+      - {name: height, in: query, schema: {type: integer, minimum: 64, maximum: 1080, default: 480}}
+      - {name: camera, in: query, schema: {type: string, enum: [front, top, side], default: front}}
+    get:
+      summary: An episode in the rendered desk world, one frame per state (its start, then after each step).
+      description: |
+        The last 20 episodes of a planning session keep their scenes (a restart rebuilds them).
+        Frames as in `GET .../replay`.
+      responses:
+        "200":
+          description: The frames, as base64 PNGs with their label anchors.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [step, fps, width, height, frames]
+                properties:
+                  step: {type: integer}
+                  fps: {type: number}
+                  width: {type: integer}
+                  height: {type: integer}
+                  frames:
+                    type: array
+                    items:
+                      type: object
+                      required: [png, labels]
+                      properties:
+                        png: {type: string, description: base64}
+                        labels:
+                          type: array
+                          items: {$ref: "#/components/schemas/LabelAnchor"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/Unprocessable"}
   /api/v1/sessions/{id}/events:
     parameters: [{$ref: "#/components/parameters/Id"}]
     get:
@@ -617,6 +709,7 @@ components:
       properties:
         world: {$ref: "#/components/schemas/WorldRequest"}
         learner: {$ref: "#/components/schemas/LearnerParameters"}
+        policy: {$ref: "#/components/schemas/Policy"}
         seed: {type: integer, minimum: 0, default: 1}
         name: {type: string, maxLength: 200}
     Session:
@@ -632,6 +725,7 @@ components:
           properties:
             world: {$ref: "#/components/schemas/WorldRequest"}
             learner: {$ref: "#/components/schemas/LearnerParameters"}
+            policy: {$ref: "#/components/schemas/Policy"}
             seed: {type: integer}
             name: {type: string}
         steps: {type: integer, minimum: 0}
@@ -643,17 +737,114 @@ components:
     HistoryRecord:
       type: object
       required: [step, action, learn_ms, step_ms, score, experiences_seen, experiences_stored, rules, changed_rules, state_changed]
+      description: |
+        One step. `predicted` is what the rules had learned before this step expected of its
+        action (the most likely outcome's changes and probability; `predicted_rule` -1 for the
+        default rule); `outcome_probability` what they gave to what happened; `surprise` that it
+        was not the most likely outcome. The members from `episode` on are a planning session's.
+        Records of steps stored before planning existed lack the members after `state_changed`.
       properties:
         step: {type: integer, minimum: 1}
         action: {type: string}
         learn_ms: {type: number, minimum: 0}
-        step_ms: {type: number, minimum: 0}
+        step_ms: {type: number, minimum: 0, description: "world, planning and learning"}
         score: {type: number, nullable: true}
         experiences_seen: {type: integer, minimum: 1}
         experiences_stored: {type: integer, minimum: 1}
         rules: {type: integer, minimum: 0}
         changed_rules: {type: array, items: {type: integer, minimum: 0}}
         state_changed: {type: boolean}
+        policy: {type: string, enum: [random, plan, data]}
+        decision:
+          type: string
+          enum: [random, given, data, planned, explore, no-plan]
+          description: >-
+            random (a random session's random action), given (the action asked for), data (an
+            uploaded experience), planned (the planner's action), explore (random while planning:
+            the first random_steps, or with probability explore), no-plan (random: the planner had none)
+        predicted: {$ref: "#/components/schemas/PlannedStep"}
+        predicted_rule: {type: integer, minimum: -1}
+        outcome_probability: {type: number, minimum: 0, maximum: 1, nullable: true}
+        surprise: {type: boolean}
+        episode: {type: integer, minimum: 0}
+        episode_step: {type: integer, minimum: 1}
+        episode_over: {type: boolean}
+        task: {type: string, description: "the episode's task: the generator and the drawn goal"}
+        plan:
+          description: the planner's action sequence with each action's predicted outcome (empty when it did not plan or had none)
+          type: array
+          items: {$ref: "#/components/schemas/PlannedStep"}
+        plan_value: {type: number, nullable: true}
+        plan_ms: {type: number, minimum: 0}
+        reason: {type: string, description: "why the planner had no action"}
+        reward: {type: number, nullable: true}
+        goal_reached: {type: boolean}
+    Policy:
+      type: object
+      additionalProperties: false
+      description: |
+        How a session chooses its actions. `random` (the default) acts at random. `plan` runs
+        episodes of `task` (tower:N, clearance, inbox, inbox:X or goal:<literals>): each starts
+        from the initial state shuffled by `reset_walk` random actions, and lasts until the goal
+        holds or `max_steps` actions were taken; each action is the planner's with the rules
+        learned so far, except the session's first `random_steps` and a share `explore` of the
+        others, which are random. Budgets are in samples, so that a session repeats bit for bit.
+        Not for data sessions.
+      properties:
+        kind: {type: string, enum: [random, plan], default: random}
+        task: {type: string, default: "tower:3"}
+        planner: {type: string, enum: [prada, a-prada, uct], default: prada}
+        explore: {type: number, minimum: 0, maximum: 1, default: 0.1}
+        random_steps: {type: integer, minimum: 0, maximum: 1000000, default: 0}
+        max_steps: {type: integer, minimum: 1, maximum: 10000, default: 20}
+        reset_walk: {type: integer, minimum: 0, maximum: 1000, default: 20}
+        horizon: {type: integer, minimum: 1, maximum: 20, default: 4}
+        samples: {type: integer, minimum: 1, maximum: 20000, default: 500}
+    PlanRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        goal: {type: string, example: "on(61 62) on(62 63)"}
+        planner: {type: string, enum: [prada, a-prada, uct]}
+        horizon: {type: integer, minimum: 1, maximum: 20}
+        samples: {type: integer, minimum: 1, maximum: 20000}
+        seed: {type: integer, minimum: 0}
+    PlannedStep:
+      type: object
+      required: [action, changes, probability]
+      properties:
+        action: {type: string}
+        changes:
+          description: the most likely outcome's changes, e.g. "on(61 62)" and "-inhand(61)"
+          type: array
+          items: {type: string}
+        probability: {type: number, minimum: 0, maximum: 1, nullable: true}
+    Plan:
+      type: object
+      required: [step, goal, planner, action, plan, value, goal_probability, reason, samples, plan_ms]
+      properties:
+        step: {type: integer, minimum: 0, description: "the step whose state was planned in"}
+        goal: {type: string}
+        planner: {type: string, enum: [prada, a-prada, uct]}
+        action: {type: string, nullable: true}
+        plan: {type: array, items: {$ref: "#/components/schemas/PlannedStep"}}
+        value: {type: number, nullable: true, description: "the planner's estimate of the discounted reward"}
+        goal_probability: {type: number, nullable: true, description: "the planner's estimate of P(goal) after the plan"}
+        reason: {type: string}
+        samples: {type: integer, minimum: 0}
+        plan_ms: {type: number, minimum: 0}
+    Episode:
+      type: object
+      required: [index, task, first_step, steps, success, over, planned, plan_ms_mean]
+      properties:
+        index: {type: integer, minimum: 0}
+        task: {type: string}
+        first_step: {type: integer, minimum: 1}
+        steps: {type: integer, minimum: 0}
+        success: {type: boolean}
+        over: {type: boolean, description: "false for the running episode"}
+        planned: {type: integer, minimum: 0, description: "steps the planner chose"}
+        plan_ms_mean: {type: number, minimum: 0, nullable: true}
     Job:
       type: object
       required: [id, session, steps, done, state]

@@ -118,6 +118,8 @@ Result<SessionRequest> SessionRequestFromJson(const Json& j) {
         return Bad("learner.seed", "the session's \"seed\" seeds its learner; give it at the top level");
       }
       RULELAB_ASSIGN_OR_RETURN(r.learner, LearnerParametersFromJson(it.value(), "learner", r.learner));
+    } else if (k == "policy") {
+      RULELAB_ASSIGN_OR_RETURN(r.policy, PolicyRequestFromJson(it.value()));
     } else if (k == "seed") {
       if (!it.value().is_number_unsigned() && !(it.value().is_number_integer() && it.value().get<long long>() >= 0)) {
         return Bad("seed", "expected a non-negative integer");
@@ -129,6 +131,9 @@ Result<SessionRequest> SessionRequestFromJson(const Json& j) {
     } else {
       return Bad(k, "unknown member '" + k + "'");
     }
+  }
+  if (r.policy.kind == PolicyKind::kPlan && r.world.kind == WorldKind::kData) {
+    return Bad("policy.kind", "a data session has no world to plan in; use a desk or rules world");
   }
   // The learner's seed follows the session's.
   r.learner.seed = r.seed;
@@ -173,7 +178,7 @@ Json ToJson(const WorldRequest& w) {
 Json ToJson(const SessionRequest& r) {
   Json learner = ToJson(r.learner);
   learner.erase("seed");
-  Json out = {{"world", ToJson(r.world)}, {"learner", learner}, {"seed", r.seed}};
+  Json out = {{"world", ToJson(r.world)}, {"learner", learner}, {"policy", ToJson(r.policy)}, {"seed", r.seed}};
   if (!r.name.empty()) out["name"] = r.name;
   return out;
 }
@@ -206,22 +211,44 @@ Result<StepRequest> StepRequestFromBody(std::string_view body, int max_count) {
 // ---- history ---------------------------------------------------------------------------------
 
 Json ToJson(const HistoryRecord& r) {
-  return {{"step", r.step},
-          {"action", r.action},
-          {"learn_ms", 1e3 * r.learn_seconds},
-          {"step_ms", 1e3 * r.step_seconds},
-          {"score", Number(r.score)},
-          {"experiences_seen", r.experiences_seen},
-          {"experiences_stored", r.experiences_stored},
-          {"rules", r.rules},
-          {"changed_rules", r.changed_rules},
-          {"state_changed", r.state_changed}};
+  Json j = {{"step", r.step},
+            {"action", r.action},
+            {"learn_ms", 1e3 * r.learn_seconds},
+            {"step_ms", 1e3 * r.step_seconds},
+            {"score", Number(r.score)},
+            {"experiences_seen", r.experiences_seen},
+            {"experiences_stored", r.experiences_stored},
+            {"rules", r.rules},
+            {"changed_rules", r.changed_rules},
+            {"state_changed", r.state_changed},
+            {"policy", r.policy},
+            {"decision", r.decision},
+            {"predicted", ToJson(r.predicted)},
+            {"predicted_rule", r.predicted_rule},
+            {"outcome_probability", Number(r.outcome_probability)},
+            {"surprise", r.surprise}};
+  if (r.episode >= 0) {
+    Json plan = Json::array();
+    for (const PlannedStep& s : r.plan) plan.push_back(ToJson(s));
+    j["episode"] = r.episode;
+    j["episode_step"] = r.episode_step;
+    j["episode_over"] = r.episode_over;
+    j["task"] = r.task;
+    j["plan"] = std::move(plan);
+    j["plan_value"] = Number(r.plan_value);
+    j["plan_ms"] = 1e3 * r.plan_seconds;
+    j["reason"] = r.reason;
+    j["reward"] = Number(r.reward);
+    j["goal_reached"] = r.goal_reached;
+  }
+  return j;
 }
 
 std::string HistoryRecordText(const HistoryRecord& r) { return ToJson(r).dump(); }
 
 Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
   const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  auto number = [](const Json& x) { return x.is_null() ? 0.0 : x.get<double>(); };
   try {
     HistoryRecord r;
     r.step = j.at("step").get<int64_t>();
@@ -234,6 +261,30 @@ Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
     r.rules = j.at("rules").get<size_t>();
     r.changed_rules = j.at("changed_rules").get<std::vector<int>>();
     r.state_changed = j.at("state_changed").get<bool>();
+    // Records stored before the members below existed keep their defaults.
+    if (j.contains("policy")) {
+      r.policy = j.at("policy").get<std::string>();
+      r.decision = j.at("decision").get<std::string>();
+      RULELAB_ASSIGN_OR_RETURN(r.predicted, PlannedStepFromJson(j.at("predicted"), "predicted"));
+      r.predicted_rule = j.at("predicted_rule").get<int>();
+      r.outcome_probability = number(j.at("outcome_probability"));
+      r.surprise = j.at("surprise").get<bool>();
+    }
+    if (j.contains("episode")) {
+      r.episode = j.at("episode").get<int>();
+      r.episode_step = j.at("episode_step").get<int>();
+      r.episode_over = j.at("episode_over").get<bool>();
+      r.task = j.at("task").get<std::string>();
+      for (const Json& s : j.at("plan")) {
+        RULELAB_ASSIGN_OR_RETURN(PlannedStep p, PlannedStepFromJson(s, "plan"));
+        r.plan.push_back(std::move(p));
+      }
+      r.plan_value = number(j.at("plan_value"));
+      r.plan_seconds = j.at("plan_ms").get<double>() / 1e3;
+      r.reason = j.at("reason").get<std::string>();
+      r.reward = number(j.at("reward"));
+      r.goal_reached = j.at("goal_reached").get<bool>();
+    }
     return r;
   } catch (const Json::exception& e) {
     return Error::Internal(std::string("stored history record is malformed: ") + e.what());

@@ -4,6 +4,7 @@
 // Session creation (POST /api/v1/sessions):
 //   {"world":{"kind":"desk","scenario":"thesis"},
 //    "learner":{"mode":"incremental","reduction":"exact", ...learner parameters...},
+//    "policy":{"kind":"random"} (the default) or {"kind":"plan","task":"tower:3",...} (plan_json.h),
 //    "seed":1, "name":"my session"}
 // An empty body {} means exactly that (the defaults). World kinds:
 //   desk   {"kind":"desk","scenario":"thesis"|"tower"|"balls"}
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "api/json_mapping.h"
+#include "api/plan_json.h"
 #include "engine/core/rng.h"
 #include "engine/learn/learner.h"
 #include "engine/world/rules_world.h"
@@ -48,6 +50,7 @@ struct WorldRequest {
 struct SessionRequest {
   WorldRequest world;
   learn::LearnerParameters learner;  // defaults: incremental, exact reduction
+  PolicyRequest policy;               // default: random
   uint64_t seed = 1;
   std::string name;
 };
@@ -75,16 +78,37 @@ struct HistoryRecord {
   int64_t step = 0;
   std::string action;          // e.g. "grab(61)"
   double learn_seconds = 0;
-  double step_seconds = 0;     // world and learning together
+  double step_seconds = 0;     // world, planning and learning together
   double score = 0;
   uint64_t experiences_seen = 0;
   size_t experiences_stored = 0;
   size_t rules = 0;            // without the default rule
   std::vector<int> changed_rules;  // indices (in the new rule set) of rules that are new
   bool state_changed = false;
+  // How the action was chosen and what the rules (those before this step's learning) expected.
+  std::string policy = "random";   // the session's: "random", "plan"; "data" for data sessions
+  std::string decision = "random"; // "random", "given", "data"; planning: "planned", "explore", "no-plan"
+  PlannedStep predicted;           // the action, the most likely outcome's changes and probability
+  int predicted_rule = -1;         // the covering rule, -1 for the default rule
+  double outcome_probability = 0;  // the probability the rules gave to what happened
+  bool surprise = false;           // what happened is not the most likely outcome
+  // Planning sessions only (episode < 0 otherwise).
+  int episode = -1;
+  int episode_step = 0;            // 1-based within the episode
+  bool episode_over = false;
+  std::string task;                // the episode's task (plan::Task::name)
+  std::vector<PlannedStep> plan;   // the planner's sequence (empty when it was not asked or had none)
+  double plan_value = 0;
+  double plan_seconds = 0;
+  std::string reason;              // why the planner had no action
+  double reward = 0;               // the task's reward after the step
+  bool goal_reached = false;
 };
 // {"step","action","learn_ms","step_ms","score","experiences_seen","experiences_stored",
-//  "rules","changed_rules","state_changed"}; a score of -inf is null.
+//  "rules","changed_rules","state_changed","policy","decision","predicted","predicted_rule",
+//  "outcome_probability","surprise"} and, in planning sessions, "episode","episode_step",
+//  "episode_over","task","plan","plan_value","plan_ms","reason","reward","goal_reached";
+//  a score of -inf is null. Records stored before planning existed read back with the defaults.
 Json ToJson(const HistoryRecord& r);
 std::string HistoryRecordText(const HistoryRecord& r);
 // The stored form back; kInternal when it is malformed (the store is ours).

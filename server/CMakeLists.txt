@@ -12,6 +12,8 @@ add_library(rulelab_server
   experiment_handlers.cpp
   session_registry.cpp
   session.cpp
+  session_plan.cpp
+  plan_handlers.cpp
   jobs.cpp
   experiments.cpp
   pictures.cpp
@@ -23,7 +25,7 @@ add_library(rulelab_server
 target_include_directories(rulelab_server PUBLIC ${PROJECT_SOURCE_DIR})
 # cpp-httplib is not header-only in Debian: compile with its flags and link the library, or
 # the Request/Client layouts differ from the library's (../shared/STACK.md).
-rulelab_layer(rulelab_server USES rulelab_api rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render_api PkgConfig::SQLITE)
+rulelab_layer(rulelab_server USES rulelab_api rulelab_plan rulelab_engine PkgConfig::HTTPLIB PRIVATE rulelab_render_api PkgConfig::SQLITE)
 
 # The module `rulelab serve` opens (server/module.h): nothing else loads httplib or SQLite.
 rulelab_module(rulelab_server_module FILE rulelab_server SOURCES module_entry.cpp LINKS rulelab_server)

@@ -56,6 +56,10 @@ void SessionEvents(Services&, const httplib::Request&, httplib::Response&);
 // Pictures (picture_handlers.cpp).
 void GetSnapshot(Services&, const httplib::Request&, httplib::Response&);
 void GetReplay(Services&, const httplib::Request&, httplib::Response&);
+void GetEpisodeReplay(Services&, const httplib::Request&, httplib::Response&);
+// Planning (plan_handlers.cpp).
+void PostPlan(Services&, const httplib::Request&, httplib::Response&);
+void GetEpisodes(Services&, const httplib::Request&, httplib::Response&);
 
 // Jobs and experiments (experiment_handlers.cpp).
 void GetJob(Services&, const httplib::Request&, httplib::Response&);

@@ -29,6 +29,16 @@ Result<HistoryRecord> Jobs::StepNow(const std::shared_ptr<Session>& s, const std
   return future.get();
 }
 
+void Jobs::RunNow(const std::function<void()>& work) {
+  auto done = std::make_shared<std::promise<void>>();
+  auto future = done->get_future();
+  pool_.Submit([work, done] {
+    work();
+    done->set_value();
+  });
+  future.get();
+}
+
 std::shared_ptr<Job> Jobs::Start(const std::shared_ptr<Session>& s, int count) {
   std::shared_ptr<Job> job;
   {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -55,6 +56,9 @@ class Jobs {
   // `count` random steps with the next id ("j<n>").
   std::shared_ptr<Job> Start(const std::shared_ptr<Session>& s, int count);
   std::shared_ptr<Job> Find(const std::string& id) const;
+  // Runs `work` on the step pool and waits for it: work too slow for an HTTP thread that is
+  // no step (a plan asked for without acting).
+  void RunNow(const std::function<void()>& work);
   // Cancels every job and every job started later (the server stops).
   void CancelAll();
 

@@ -1,4 +1,5 @@
-// Handlers of a session's pictures: the snapshot and the replay of its last action.
+// Handlers of a session's pictures: the snapshot, the replay of its last action, and the replay
+// of an episode of a planning session (its start, then the world after each step).
 #include "server/handlers.h"
 #include "server/http.h"
 
@@ -60,6 +61,27 @@ void GetReplay(Services& s, const httplib::Request& req, httplib::Response& res)
   auto p = PictureOr4xx(s, req, res);
   if (!p) return;
   auto body = s.pictures.Replay(p->session->steps(), p->scene, p->session->LastActionFrames(), p->request);
+  if (!body.ok()) return SendError(res, body.error());
+  SendJson(res, 200, std::move(body).value());
+}
+
+void GetEpisodeReplay(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto p = PictureOr4xx(s, req, res);
+  if (!p) return;
+  const std::string index_text = req.matches[2];
+  if (index_text.empty() || index_text.size() > 9 ||
+      index_text.find_first_not_of("0123456789") != std::string::npos) {
+    return SendError(res, 404, "not_found", "no episode '" + index_text + "'");
+  }
+  const int index = std::stoi(index_text);
+  std::vector<Scene> scenes = p->session->EpisodeScenes(index);
+  if (scenes.empty()) {
+    return SendError(res, 404, "not_found",
+                     "no scenes of episode " + index_text + " (the last " +
+                         std::to_string(Session::kKeptEpisodeScenes) + " episodes of a planning session are kept)");
+  }
+  const Scene first = scenes.front();
+  auto body = s.pictures.Replay(p->session->steps(), first, std::move(scenes), p->request);
   if (!body.ok()) return SendError(res, body.error());
   SendJson(res, 200, std::move(body).value());
 }

@@ -29,11 +29,12 @@ Result<std::unique_ptr<Session>> Session::Create(std::string id, const api::Sess
   s->agent_rng_.Seed(RunSeed(request.seed, 0));
   s->world_rng_.Seed(RunSeed(request.seed, 1));
   RULELAB_ASSIGN_OR_RETURN(WorldSpec spec, api::WorldSpecFromRequest(request.world, env.data_dir));
+  WorldFactory factory;
   if (auto* data = std::get_if<DataSpec>(&spec)) {
     s->vocabulary_ = std::move(data->vocabulary);
     s->data_ = std::move(data->experiences);
   } else {
-    RULELAB_ASSIGN_OR_RETURN(WorldFactory factory, MakeWorldFactory(spec));
+    RULELAB_ASSIGN_OR_RETURN(factory, MakeWorldFactory(spec));
     RULELAB_ASSIGN_OR_RETURN(s->world_, factory());
   }
   if (s->world_) {
@@ -58,6 +59,7 @@ Result<std::unique_ptr<Session>> Session::Create(std::string id, const api::Sess
     s->state_ = s->data_.front().pre;
   }
   s->learner_ = std::make_unique<learn::Learner>(*s->vocabulary_, request.learner);
+  if (request.policy.kind == api::PolicyKind::kPlan) RULELAB_RETURN_IF_ERROR(s->CreateAgent(factory));
   return s;
 }
 
@@ -66,8 +68,9 @@ Result<GroundAtom> Session::ParseAction(const std::string& text) const {
   auto a = prada::ParseAction(*vocabulary_, text, "action");
   if (!a.ok()) return Error::InvalidArgument(a.error().message(), "action");
   const GroundAtom& g = a.value();
+  const State now = CurrentState();  // the stepping thread may be changing the world itself
   for (int i = 0; i < g.arity; ++i) {
-    if (!world_->state().HasObject(g.args[static_cast<size_t>(i)])) {
+    if (!now.HasObject(g.args[static_cast<size_t>(i)])) {
       return Error::Semantic("action: object " + std::to_string(g.args[static_cast<size_t>(i)]) + " does not exist",
                              "action");
     }
@@ -119,8 +122,16 @@ void Session::AppendHistoryLocked(const HistoryRecord& r, const std::string& rec
   history_text_.Append(record_json);
 }
 
-void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e) {
+void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e, AgentView* view) {
   RuleSet rules = learner_->rules();
+  if (view) {
+    std::lock_guard<std::mutex> lock(mu_);
+    AppendHistoryLocked(r, record_json);
+    experiences_.push_back(std::move(e));
+    rules_ = std::move(rules);
+    PublishAgentLocked(r, std::move(*view));
+    return;
+  }
   std::vector<GroundAtom> actions = world_ ? world_->Actions() : std::vector<GroundAtom>{};
   std::optional<Scene> scene = world_ ? world_->SceneNow() : std::nullopt;
   std::vector<Scene> frames = world_ ? world_->ReplayFrames() : std::vector<Scene>{};
@@ -138,6 +149,17 @@ Result<HistoryRecord> Session::Step(const std::optional<GroundAtom>& action) {
   if (failed_) return Error::Internal("the session could not be saved after an earlier step; it is read-only now");
   const auto t0 = std::chrono::steady_clock::now();
   Experience e;
+  if (agent_) {
+    AgentView view;
+    RULELAB_ASSIGN_OR_RETURN(HistoryRecord r, AgentStep(action, t0, e, view));
+    const std::string record_json = api::HistoryRecordText(r);
+    if (Status s = Persist(r, record_json, e); !s.ok()) {
+      failed_ = true;
+      return s.error();
+    }
+    Publish(r, record_json, std::move(e), &view);
+    return r;
+  }
   if (world_) {
     const GroundAtom a = action ? *action : world_->RandomAction(agent_rng_);
     RULELAB_ASSIGN_OR_RETURN(e, world_->Step(a, world_rng_));
@@ -147,7 +169,11 @@ Result<HistoryRecord> Session::Step(const std::optional<GroundAtom>& action) {
     e = data_[data_next_++];
   }
   const double world_seconds = Seconds(t0);
+  const RuleSet rules_before = learner_->rules();
   HistoryRecord r = Learn(e, ToString(*vocabulary_, e.action), world_seconds);
+  r.policy = world_ ? "random" : "data";
+  r.decision = !world_ ? "data" : action ? "given" : "random";
+  AddPrediction(r, rules_before, e);
   const std::string record_json = api::HistoryRecordText(r);
   if (Status s = Persist(r, record_json, e); !s.ok()) {
     failed_ = true;
@@ -170,7 +196,27 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
     auto stored = api::ExperienceFromText(*vocabulary_, s.experience, "experience");
     if (!stored.ok()) return stored.error().WithContext("session " + id_ + ", step " + std::to_string(s.step));
     Experience e = std::move(stored).value();
-    if (world_) {
+    RULELAB_ASSIGN_OR_RETURN(HistoryRecord r, api::HistoryRecordFromText(s.record));
+    std::optional<AgentView> view;
+    if (agent_) {
+      // The agent replays the recorded decision; the world, being deterministic, must arrive
+      // where it did.
+      const auto decision = plan::ParseDecisionKind(r.decision);
+      if (!decision) return Error::Internal("session " + id_ + ", step " + std::to_string(s.step) + ": unknown decision");
+      plan::TakenStep taken{*decision, e.action, {}};
+      for (const api::PlannedStep& p : r.plan) {
+        auto a = prada::ParseAction(*vocabulary_, p.action, "plan");
+        if (!a.ok()) return a.error().WithContext("session " + id_ + ", step " + std::to_string(s.step));
+        taken.plan.push_back(a.value());
+      }
+      auto replayed = agent_->Replay(taken);
+      if (!replayed.ok()) return replayed.error().WithContext("session " + id_);
+      if (!(replayed.value().experience.post == e.post)) {
+        return Error::Internal("session " + id_ + ", step " + std::to_string(s.step) +
+                               ": the agent did not replay to the stored state");
+      }
+      view = AfterAgentStep(replayed.value());
+    } else if (world_) {
       // The world replays the action; being deterministic, it must arrive where it did.
       auto replayed = world_->Step(e.action, world_rng_);
       if (!replayed.ok() || !(replayed.value().post == e.post)) {
@@ -181,15 +227,18 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
       ++data_next_;
     }
     if (s.step > snapshot_step) (void)learner_->Update(e);
-    RULELAB_ASSIGN_OR_RETURN(HistoryRecord r, api::HistoryRecordFromText(s.record));
     RULELAB_ASSIGN_OR_RETURN(Rng::State rng, api::RngStateFromText(s.agent_rng));
     agent_rng_.SetState(rng);
     std::lock_guard<std::mutex> lock(mu_);
     AppendHistoryLocked(r, api::HistoryRecordText(r));
     experiences_.push_back(e);
+    if (view) PublishAgentLocked(r, std::move(*view));
   }
+  if (planner_) planner_->SetRules(learner_->rules());
   std::lock_guard<std::mutex> lock(mu_);
-  if (world_) {
+  if (agent_) {
+    // PublishAgentLocked has published the acting world after every step.
+  } else if (world_) {
     state_ = world_->state();
     actions_ = world_->Actions();
     scene_ = world_->SceneNow();

@@ -11,9 +11,17 @@
 // (it is deterministic), the learner restores its last snapshot and updates on the steps
 // after it, and the random agent's generator takes its stored state. It then continues
 // exactly as if the server had never stopped.
+//
+// A planning session (policy "plan", api/plan_json.h) acts through a plan::Agent: episodes of
+// its task, each in a world of its own that the agent makes and shuffles; the session learns
+// from each step and hands the new rules to the planner. Its restore replays the recorded
+// decisions through the agent (Agent::Replay: the same episodes, draws and world steps, no
+// planner call), so that it continues bit for bit: the next plans are those it would have made.
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -22,6 +30,7 @@
 
 #include "api/session_json.h"
 #include "engine/learn/learner.h"
+#include "engine/plan/agent.h"
 #include "engine/world/world.h"
 #include "server/options.h"
 #include "server/store.h"
@@ -57,7 +66,7 @@ class Session {
   void EndStep() { busy_ = false; }
   bool busy() const { return busy_.load(); }
 
-  // Parses and checks an action against the current world without changing anything.
+  // Parses and checks an action against the current (published) state without changing anything.
   Result<GroundAtom> ParseAction(const std::string& text) const;
   // REQUIRES: the step slot. One step: the given action, or a random one (or, for data
   // sessions, the next uploaded experience). Persists, then publishes. On an error nothing
@@ -92,13 +101,48 @@ class Session {
   std::vector<Scene> LastActionFrames() const;
   int64_t steps() const;
 
+  // Planning (session_plan.cpp). The episodes so far, the running one last (none for random
+  // sessions).
+  std::vector<api::EpisodeSummary> Episodes() const;
+  // The scenes of episode `index`: its start, then the world after each of its steps; empty
+  // when the world has no scenes or the episode is not among the last kKeptEpisodeScenes.
+  std::vector<Scene> EpisodeScenes(int index) const;
+  static constexpr size_t kKeptEpisodeScenes = 20;
+  // A plan for the request's goal (or the planning session's current task) in the current
+  // state with the current rules, acting on nothing and storing nothing. Thread-safe, and
+  // independent of a running step (it plans on copies of what is published); slow (a planner
+  // call): run it on a worker. Fails, naming the goal's literal, for a bad goal.
+  Result<api::PlanAnswer> Plan(const api::PlanRequest& request) const;
+
  private:
   Session() = default;
+  // What a planning step changes besides the history: the scene after it, and when its episode
+  // ended, the next episode (begun at once, so that its task and world show).
+  struct AgentView {
+    std::optional<Scene> after;
+    std::vector<Scene> frames;
+    bool next_begun = false;
+    int next_index = 0;
+    std::optional<plan::Task> next_task;
+    std::optional<Scene> next_start;
+  };
   HistoryRecord Learn(const Experience& e, const std::string& action_text, double world_seconds);
   Status Persist(const HistoryRecord& r, const std::string& record_json, const Experience& e);
-  void Publish(const HistoryRecord& r, const std::string& record_json, Experience e);
+  void Publish(const HistoryRecord& r, const std::string& record_json, Experience e, AgentView* view = nullptr);
   void AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json);
-
+  // Planning (session_plan.cpp).
+  Status CreateAgent(const WorldFactory& factory);
+  // What the acting world is now: the agent's in planning sessions, else the session's own.
+  const World* ActingWorld() const;
+  // The rules' prediction for the step's experience (the rules before learning from it).
+  void AddPrediction(HistoryRecord& r, const RuleSet& rules_before, const Experience& e) const;
+  // After the agent's step `sr`: the view to publish (and the next episode begun).
+  AgentView AfterAgentStep(const plan::StepRecord& sr);
+  // A planning step: the agent decides (or takes `action`) and acts; the session learns.
+  Result<HistoryRecord> AgentStep(const std::optional<GroundAtom>& action, std::chrono::steady_clock::time_point t0,
+                                  Experience& e, AgentView& view);
+  void PublishAgentLocked(const HistoryRecord& r, AgentView view);
+  void PublishEpisodeStartLocked(int index, const plan::Task& task, std::optional<Scene> start, int64_t first_step);
   std::string id_;
   api::SessionRequest request_;
   double created_ = 0;
@@ -111,6 +155,11 @@ class Session {
   Rng agent_rng_;
   Rng world_rng_;
   std::vector<Experience> data_;  // data sessions: the uploaded experiences
+  // Planning sessions: the task generator, the planner and the agent (which owns the world
+  // acted in; world_ is then the prototype that owns the vocabulary).
+  std::unique_ptr<plan::TaskGenerator> tasks_;
+  std::unique_ptr<plan::Planner> planner_;
+  std::unique_ptr<plan::Agent> agent_;
   size_t data_next_ = 0;
   std::atomic<bool> busy_{false};
   std::atomic<bool> failed_{false};
@@ -125,6 +174,9 @@ class Session {
   std::vector<GroundAtom> actions_;
   std::optional<Scene> scene_;
   std::vector<Scene> frames_;
+  std::vector<api::EpisodeSummary> episodes_;
+  std::map<int, std::vector<Scene>> episode_scenes_;  // the last kKeptEpisodeScenes episodes'
+  std::optional<plan::Task> task_;                    // the running episode's task
 };
 
 }  // namespace rulelab::server

@@ -42,7 +42,7 @@ TEST(SessionRequestTest, UnknownMembersAreRejectedWithTheirName) {
 
 TEST(SessionRequestTest, TheEmptyBodyIsTheDefaultsAndRequestsRoundTrip) {
   ASSERT_OK_AND_ASSIGN(SessionRequest defaults, SessionRequestFromBody(""));
-  EXPECT_EQ(ToJson(defaults), Json::parse(R"({"world":{"kind":"desk","scenario":"thesis"},"seed":1,
+  EXPECT_EQ(ToJson(defaults), Json::parse(R"({"world":{"kind":"desk","scenario":"thesis"},"seed":1,"policy":{"kind":"random"},
       "learner":{"mode":"incremental","reduction":"exact","weighted":true,"alpha":0.5,"p_min":1e-10,
                  "p_min_default":1e-11,"max_steps":10000}})"));
   for (const char* text : {
@@ -52,6 +52,8 @@ TEST(SessionRequestTest, TheEmptyBodyIsTheDefaultsAndRequestsRoundTrip) {
            R"({"world":{"kind":"rules","symbols":"s","rules":"r","state":"x"}})",
            R"({"world":{"kind":"data","symbols":"s","experiences":"e"}})",
            R"({"world":{"kind":"data","symbols":"s","experiences":[{"pre":{}}]}})",
+           R"({"policy":{"kind":"plan"}})",
+           R"({"policy":{"kind":"plan","task":"clearance","planner":"uct","explore":0,"random_steps":100,"max_steps":30,"reset_walk":0,"horizon":6,"samples":50}})",
        }) {
     SCOPED_TRACE(text);
     ASSERT_OK_AND_ASSIGN(SessionRequest r, SessionRequestFromJson(Json::parse(text)));
@@ -59,6 +61,66 @@ TEST(SessionRequestTest, TheEmptyBodyIsTheDefaultsAndRequestsRoundTrip) {
     EXPECT_EQ(ToJson(again), ToJson(r));
     EXPECT_EQ(again.learner.seed, r.seed);  // the session's seed seeds its learner
   }
+}
+
+TEST(SessionRequestTest, PoliciesAreCheckedStrictly) {
+  ASSERT_OK_AND_ASSIGN(SessionRequest plan, SessionRequestFromJson(Json::parse(R"({"policy":{"kind":"plan"}})")));
+  EXPECT_EQ(plan.policy.kind, PolicyKind::kPlan);
+  EXPECT_EQ(plan.policy.task, "tower:3");
+  EXPECT_EQ(ToJson(plan.policy)["explore"], 0.1);
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"policy":{"kind":"greedy"}})")), "policy.kind", "unknown policy");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"policy":{"kind":"random","task":"tower:3"}})")), "policy.task",
+                 "unknown member");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"policy":{"kind":"plan","explore":1.5}})")), "policy.explore",
+                 "[0, 1]");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"policy":{"kind":"plan","planner":"dijkstra"}})")),
+                 "policy.planner", "unknown planner");
+  ExpectRejected(SessionRequestFromJson(Json::parse(R"({"policy":{"kind":"plan","horizon":21}})")), "policy.horizon",
+                 "20");
+  ExpectRejected(SessionRequestFromJson(Json::parse(
+                     R"({"world":{"kind":"data","symbols":"s","experiences":"e"},"policy":{"kind":"plan"}})")),
+                 "policy.kind", "data session");
+}
+
+TEST(HistoryRecordTest, PlanningMembersRoundTripAndOldRecordsRead) {
+  HistoryRecord r;
+  r.step = 3;
+  r.action = "grab(11)";
+  r.policy = "plan";
+  r.decision = "planned";
+  r.predicted = {"grab(11)", {"inhand(11)", "-on(11 10)"}, 0.75};
+  r.predicted_rule = 2;
+  r.outcome_probability = 0.75;
+  r.episode = 1;
+  r.episode_step = 2;
+  r.task = "tower:3 on(11 12) on(12 13)";
+  r.plan = {{"grab(11)", {"inhand(11)"}, 0.75}, {"puton(12)", {}, 0.5}};
+  r.plan_value = 0.4;
+  r.reward = 1;
+  r.goal_reached = true;
+  ASSERT_OK_AND_ASSIGN(HistoryRecord back, HistoryRecordFromText(HistoryRecordText(r)));
+  EXPECT_EQ(HistoryRecordText(back), HistoryRecordText(r));
+  EXPECT_EQ(back.plan, r.plan);
+  // A record stored before planning existed reads back as a random step.
+  ASSERT_OK_AND_ASSIGN(HistoryRecord old, HistoryRecordFromText(
+      R"j({"step":1,"action":"a()","learn_ms":1,"step_ms":2,"score":null,"experiences_seen":1,)j"
+      R"j("experiences_stored":1,"rules":0,"changed_rules":[],"state_changed":false})j"));
+  EXPECT_EQ(old.decision, "random");
+  EXPECT_EQ(old.episode, -1);
+  EXPECT_FALSE(HistoryRecordFromText(R"({"step":1})").ok());
+}
+
+TEST(PlanRequestTest, GoalAndOverridesStrictly) {
+  ASSERT_OK_AND_ASSIGN(PlanRequest none, PlanRequestFromBody(""));
+  EXPECT_FALSE(none.goal.has_value());
+  ASSERT_OK_AND_ASSIGN(PlanRequest r, PlanRequestFromBody(R"j({"goal":"on(1 2)","planner":"a-prada","samples":9,"seed":4})j"));
+  EXPECT_EQ(r.goal, "on(1 2)");
+  EXPECT_EQ(r.planner, plan::PlannerKind::kAPrada);
+  EXPECT_EQ(r.samples, 9);
+  EXPECT_EQ(r.seed, 4u);
+  ExpectRejected(PlanRequestFromBody(R"({"goal":3})"), "goal", "expected a string");
+  ExpectRejected(PlanRequestFromBody(R"({"samples":0})"), "samples", "");
+  ExpectRejected(PlanRequestFromBody(R"j({"target":"on(1 2)"})j"), "target", "unknown member");
 }
 
 TEST(StepRequestTest, ActionOrCountStrictly) {

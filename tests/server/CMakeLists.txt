@@ -13,3 +13,11 @@ target_include_directories(rulelab_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/te
 target_link_libraries(rulelab_server_tests PRIVATE rulelab_server GTest::gtest_main)
 target_compile_definitions(rulelab_server_tests PRIVATE RULELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rulelab_server_tests DISCOVERY_TIMEOUT 60)
+
+# Planning sessions (issue 12): policy, plans, episodes, exact restore.
+add_test(NAME server.planning
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/planning_test.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server.planning PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 600)
