@@ -740,7 +740,7 @@ components:
       description: |
         One step. `predicted` is what the rules had learned before this step expected of its
         action (the most likely outcome's changes and probability; `predicted_rule` -1 for the
-        default rule); `outcome_probability` what they gave to what happened; `surprise` that it
+        default rule); `outcome` what happened, `outcome_probability` the probability they gave it; `surprise` that it
         was not the most likely outcome. The members from `episode` on are a planning session's.
         Records of steps stored before planning existed lack the members after `state_changed`.
       properties:
@@ -764,6 +764,10 @@ components:
             the first random_steps, or with probability explore), no-plan (random: the planner had none)
         predicted: {$ref: "#/components/schemas/PlannedStep"}
         predicted_rule: {type: integer, minimum: -1}
+        outcome:
+          description: what happened, as the step's changes (the same form as predicted.changes)
+          type: array
+          items: {type: string}
         outcome_probability: {type: number, minimum: 0, maximum: 1, nullable: true}
         surprise: {type: boolean}
         episode: {type: integer, minimum: 0}

@@ -225,6 +225,7 @@ Json ToJson(const HistoryRecord& r) {
             {"decision", r.decision},
             {"predicted", ToJson(r.predicted)},
             {"predicted_rule", r.predicted_rule},
+            {"outcome", r.outcome},
             {"outcome_probability", Number(r.outcome_probability)},
             {"surprise", r.surprise}};
   if (r.episode >= 0) {
@@ -267,6 +268,7 @@ Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
       r.decision = j.at("decision").get<std::string>();
       RULELAB_ASSIGN_OR_RETURN(r.predicted, PlannedStepFromJson(j.at("predicted"), "predicted"));
       r.predicted_rule = j.at("predicted_rule").get<int>();
+      r.outcome = j.at("outcome").get<std::vector<std::string>>();
       r.outcome_probability = number(j.at("outcome_probability"));
       r.surprise = j.at("surprise").get<bool>();
     }

@@ -90,6 +90,7 @@ struct HistoryRecord {
   std::string decision = "random"; // "random", "given", "data"; planning: "planned", "explore", "no-plan"
   PlannedStep predicted;           // the action, the most likely outcome's changes and probability
   int predicted_rule = -1;         // the covering rule, -1 for the default rule
+  std::vector<std::string> outcome;  // what happened: the step's changes, as in `predicted`
   double outcome_probability = 0;  // the probability the rules gave to what happened
   bool surprise = false;           // what happened is not the most likely outcome
   // Planning sessions only (episode < 0 otherwise).
@@ -106,7 +107,7 @@ struct HistoryRecord {
 };
 // {"step","action","learn_ms","step_ms","score","experiences_seen","experiences_stored",
 //  "rules","changed_rules","state_changed","policy","decision","predicted","predicted_rule",
-//  "outcome_probability","surprise"} and, in planning sessions, "episode","episode_step",
+//  "outcome","outcome_probability","surprise"} and, in planning sessions, "episode","episode_step",
 //  "episode_over","task","plan","plan_value","plan_ms","reason","reward","goal_reached";
 //  a score of -inf is null. Records stored before planning existed read back with the defaults.
 Json ToJson(const HistoryRecord& r);

@@ -27,7 +27,12 @@ Status Serve(const ServeCommand& command) {
   RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<App> app, App::Create(command.server));
   for (const auto& p : app->restore_problems()) std::fprintf(stderr, "rulelab: not restored: %s\n", p.c_str());
   if (command.demo && app->num_sessions() == 0) {
-    RULELAB_ASSIGN_OR_RETURN(const api::SessionRequest request, api::SessionRequestFromJson(api::Json::object()));
+    // The demo: the thesis's desk scenario, incremental learning with exact reduction, and an
+    // agent that acts at random for 100 steps, then plans towers of three with what it learned.
+    RULELAB_ASSIGN_OR_RETURN(const api::SessionRequest request,
+                             api::SessionRequestFromBody(
+                                 R"({"name":"demo: learning to build a tower","world":{"kind":"desk","scenario":"thesis"},)"
+                                 R"("policy":{"kind":"plan","task":"tower:3","random_steps":100,"max_steps":20}})"));
     auto demo = app->NewSession(request);
     if (!demo.ok()) std::fprintf(stderr, "rulelab: no demo session: %s\n", demo.error().message().c_str());
   }

@@ -96,6 +96,7 @@ void Session::AddPrediction(HistoryRecord& r, const RuleSet& rules_before, const
   const Prediction p = Predict(rules_before, e.pre, facts.value(), e.action);
   r.predicted = PredictedStep(*vocabulary_, e.pre, e.action, p, nullptr);
   r.predicted_rule = p.rule;
+  r.outcome = Changes(*vocabulary_, e.pre, e.post);
   r.outcome_probability = p.Probability(e.post);
   const State* likely = p.MostLikely();
   r.surprise = !(likely ? *likely == e.post : e.pre == e.post);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, and serve the API and the dashboard with a ready
-# demo session (the thesis's desk scenario, incremental learning with exact reduction).
+# demo session: a planning session in the thesis's desk scenario (incremental learning with exact
+# reduction; random actions for 100 steps, then towers of three planned with the learned rules).
 # Extra arguments go to `rulelab serve` (e.g. --port 9000, --host 0.0.0.0 --token T).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -88,6 +88,7 @@ class PlanningTest(unittest.TestCase):
             else:
                 self.assertEqual(r["plan"], [])
             # A surprise is an outcome other than the most likely one.
+            self.assertEqual(r["surprise"], sorted(r["outcome"]) != sorted(r["predicted"]["changes"]))
             if not r["surprise"]:
                 self.assertGreater(r["outcome_probability"], 0)
         # Episodes add up the history: one per episode index, over when its last record says so.
