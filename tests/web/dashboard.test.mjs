@@ -2,63 +2,20 @@
 // the real `rulelab serve`. Screenshots are kept in tests/web/artifacts/ (or $ARTIFACTS).
 //   RULELAB=build/cli/rulelab RULELAB_SOURCE_DIR=. node tests/web/dashboard.test.mjs
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
-import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { chromium } from 'playwright-core';
-
-const RULELAB = process.env.RULELAB || 'build/cli/rulelab';
-const SOURCE = process.env.RULELAB_SOURCE_DIR || process.cwd();
-const ARTIFACTS = process.env.ARTIFACTS || join(SOURCE, 'tests/web/artifacts');
-mkdirSync(ARTIFACTS, { recursive: true });
-const tmp = mkdtempSync(join(tmpdir(), 'rulelab-web-'));
-const db = join(tmp, 'rulelab.db');
-
-function startServer(port = 0) {
-  return new Promise((resolve, reject) => {
-    const proc = spawn(RULELAB, ['serve', '--port', String(port), '--db', db, '--web', join(SOURCE, 'web'),
-      '--data', join(SOURCE, 'data'), '--openapi', join(SOURCE, 'api/openapi.yaml')], { stdio: ['ignore', 'pipe', 'inherit'] });
-    let out = '';
-    proc.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/[^:]+:(\d+)\//);
-      if (m) resolve({ proc, port: Number(m[1]) });
-    });
-    proc.on('exit', (code) => reject(new Error(`server exited with ${code}: ${out}`)));
-  });
-}
-
-function stop(server) {
-  return new Promise((resolve) => {
-    server.proc.removeAllListeners('exit');
-    server.proc.on('exit', resolve);
-    server.proc.kill('SIGTERM');
-  });
-}
+import { ARTIFACTS, openBrowser, run, startServer, stop } from './harness.mjs';
 
 const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
 let server = await startServer();
 let base = `http://127.0.0.1:${server.port}`;
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
-const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-const consoleErrors = [];
 let expectNetworkErrors = false;  // while the server restarts, refused connections are expected
 let expectApiErrors = false;      // a test that provokes a 4xx: Chrome logs the response
-context.on('console', (m) => {
-  if (m.type() !== 'error') return;
-  if (expectNetworkErrors && /ERR_CONNECTION_REFUSED|Failed to load resource|net::ERR/.test(m.text())) return;
-  if (expectApiErrors && /Failed to load resource: the server responded with a status of 4\d\d/.test(m.text())) return;
-  consoleErrors.push(m.text());
-});
-context.on('weberror', (e) => consoleErrors.push(String(e.error())));
-const page = await context.newPage();
+const b = await openBrowser((text) =>
+  (expectNetworkErrors && /ERR_CONNECTION_REFUSED|Failed to load resource|net::ERR/.test(text)) ||
+  (expectApiErrors && /Failed to load resource: the server responded with a status of 4\d\d/.test(text)));
+const { context, page } = b;
 
 async function imageBytes(selector) {
   return page.locator(selector).screenshot();
@@ -175,26 +132,4 @@ test('survives a server restart: reconnects and reloads', async () => {
   assert.equal(await page.locator('.error:visible').count(), 0, 'no error after the restart');
 });
 
-let failed = 0;
-for (const t of tests) {
-  const t0 = Date.now();
-  try {
-    await t.fn();
-    console.log(`ok     ${t.name} (${Date.now() - t0} ms)`);
-  } catch (err) {
-    failed++;
-    console.log(`FAILED ${t.name}\n${err.stack}`);
-    await page.screenshot({ path: join(ARTIFACTS, `failed-${failed}.png`), fullPage: true }).catch(() => {});
-  }
-}
-if (consoleErrors.length) {
-  failed++;
-  console.log(`FAILED no console errors:\n${consoleErrors.join('\n')}`);
-} else {
-  console.log('ok     no console errors');
-}
-await browser.close();
-await stop(server);
-rmSync(tmp, { recursive: true, force: true });
-console.log(failed ? `${failed} failed` : 'all passed');
-process.exit(failed ? 1 : 0);
+await run(tests, b, () => [server]);

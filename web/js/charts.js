@@ -17,14 +17,14 @@ function fit(plot, container, height) {
 }
 
 // A line chart: `series` are [{label, color}], data is [xs, ys...].
-export function lineChart(container, { title, series, yLabel, height = 200, logY = false }) {
+export function lineChart(container, { title, series, yLabel, xLabel = 'step', height = 200, logY = false }) {
   const opts = {
     title,
     width: Math.max(240, container.clientWidth),
     height,
     scales: { x: { time: false }, y: logY ? { distr: 3 } : {} },
-    axes: [{ label: 'step' }, { label: yLabel, size: 60 }],
-    series: [{ label: 'step' }, ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, points: { show: false } }))],
+    axes: [{ label: xLabel }, { label: yLabel, size: 60 }],
+    series: [{ label: xLabel }, ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, points: { show: false } }))],
     legend: { live: true },
   };
   const empty = [[], ...series.map(() => [])];

@@ -1,8 +1,9 @@
-// The session view: the world's picture with object ids, the controls, the rule set, and the
-// per-step charts, all kept live over the session's Server-Sent Events.
+// The session view: the world's picture with object ids, the controls, planning (planning.js),
+// the rule set, and the per-step charts, all kept live over the session's Server-Sent Events.
 import { api, ApiError, download, snapshot, subscribe } from './api.js';
 import { lineChart, PALETTE } from './charts.js';
 import { h, clear, fmt } from './dom.js';
+import { planningPanel } from './planning.js';
 import { defaultCard, ruleCard } from './rules.js';
 
 const PICTURE = { width: 640, height: 480 };
@@ -50,10 +51,15 @@ export function renderSession(view, id) {
     h('button', { type: 'button', onclick: saveExperiences }, 'Experiences'),
     h('button', { type: 'button', onclick: saveHistory }, 'History (CSV)'));
 
+  const planning = planningPanel(id, {
+    isDesk: () => session?.config.world.kind === 'desk',
+    play: (frames, fps) => play(frames, fps),
+  });
+
   view.append(h('div', { class: 'session-view' },
     h('div', { class: 'heading' }, title, meta, message),
     h('div', { class: 'left' }, picture, stateText, controls),
-    h('div', { class: 'right' }, h('h2', {}, 'Rules'), rulesBox),
+    h('div', { class: 'right' }, planning.element, h('h2', {}, 'Rules'), rulesBox),
     chartBox, downloads));
 
   function setMessage(err) {
@@ -63,7 +69,8 @@ export function renderSession(view, id) {
   function showMeta() {
     const c = session.config;
     const world = c.world.kind === 'desk' ? `desk world · ${c.world.scenario}` : c.world.kind === 'rules' ? `rules world · ${c.world.name || 'uploaded'}` : 'uploaded data';
-    meta.textContent = `${world} · ${c.learner.mode}${c.learner.reduction !== 'none' ? ' + ' + c.learner.reduction + ' reduction' : ''} · α ${c.learner.alpha} · seed ${c.seed} · ${session.steps} steps`;
+    const policy = c.policy?.kind === 'plan' ? `planning ${c.policy.task}` : 'random actions';
+    meta.textContent = `${world} · ${policy} · ${c.learner.mode}${c.learner.reduction !== 'none' ? ' + ' + c.learner.reduction + ' reduction' : ''} · α ${c.learner.alpha} · seed ${c.seed} · ${session.steps} steps`;
   }
 
   async function loadSession() {
@@ -72,6 +79,8 @@ export function renderSession(view, id) {
     showMeta();
     picture.hidden = session.config.world.kind !== 'desk';
     actionSelect.disabled = doButton.disabled = !session.has_world;
+    runNButton.textContent = session.config.policy?.kind === 'plan' ? 'Run steps' : 'Run random steps';
+    countInput.setAttribute('aria-label', session.config.policy?.kind === 'plan' ? 'Number of steps' : 'Number of random steps');
   }
 
   async function loadActions() {
@@ -104,7 +113,7 @@ export function renderSession(view, id) {
   }
 
   async function loadPicture() {
-    if (picture.hidden) return;
+    if (picture.hidden || playing) return;
     if (pictureBusy) { picturePending = true; return; }
     pictureBusy = true;
     try {
@@ -121,16 +130,27 @@ export function renderSession(view, id) {
     }
   }
 
+  // Shows frames in the picture one after another, then the world as it is now.
+  let playing = false;
+  async function play(frames, fps) {
+    playing = true;
+    try {
+      for (const frame of frames) {
+        img.src = `data:image/png;base64,${frame.png}`;
+        placeLabels(frame.labels);
+        await new Promise((ok) => setTimeout(ok, 1000 / (fps || 10)));
+      }
+    } finally {
+      playing = false;
+    }
+    await loadPicture();
+  }
+
   async function replay() {
     replayButton.disabled = true;
     try {
       const r = await api.get(`/api/v1/sessions/${id}/replay?width=${PICTURE.width}&height=${PICTURE.height}&camera=${camera.value}`);
-      for (const frame of r.frames) {
-        img.src = `data:image/png;base64,${frame.png}`;
-        placeLabels(frame.labels);
-        await new Promise((ok) => setTimeout(ok, 1000 / (r.fps || 10)));
-      }
-      await loadPicture();
+      await play(r.frames, r.fps);
     } catch (err) {
       setMessage(err);
     } finally {
@@ -164,6 +184,7 @@ export function renderSession(view, id) {
   async function loadHistory() {
     history = (await api.get(`/api/v1/sessions/${id}/history`)).history;
     drawCharts();
+    await planning.load(session, history);
   }
 
   // After a job: only the steps after the last one the charts have (a long history is large).
@@ -176,6 +197,7 @@ export function renderSession(view, id) {
     for (const r of news) byStep.set(r.step, r);
     history = [...byStep.values()].sort((a, b) => a.step - b.step);
     drawCharts();
+    await planning.load(session, history);
   }
 
   async function reloadAll() {
@@ -196,6 +218,7 @@ export function renderSession(view, id) {
       history.push(record);
       drawCharts();
     }
+    planning.step(record).catch(setMessage);
     if (session && record.step > session.steps) {
       session.steps = record.step;
       showMeta();

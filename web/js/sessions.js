@@ -43,6 +43,17 @@ function createForm(onCreated) {
   const pMinDefault = number('1e-11', { min: 0 });
   const seed = number(1, { min: 0, step: 1 });
   const name = h('input', { type: 'text', maxlength: 200, placeholder: 'optional' });
+  const policy = select([['random', 'act at random'], ['plan', 'plan towards a task']], 'random');
+  const task = h('input', { type: 'text', value: 'tower:3' });
+  const planner = select([['prada', 'PRADA'], ['a-prada', 'A-PRADA'], ['uct', 'UCT']], 'prada');
+  const explore = number(0.1, { min: 0, max: 1 });
+  const randomSteps = number(100, { min: 0, step: 1 });
+  const planning = h('div', { class: 'policy-plan', hidden: true },
+    field('Task', task, 'policy.task', 'tower:N, clearance, inbox, inbox:X or goal:<literals>'),
+    field('Planner', planner, 'policy.planner'),
+    field('Explore (share random)', explore, 'policy.explore'),
+    field('Random first steps', randomSteps, 'policy.random_steps'));
+  policy.addEventListener('change', () => { planning.hidden = policy.value !== 'plan'; });
 
   const desk = h('div', { class: 'world-desk' }, field('Scenario', scenario, 'world.scenario'));
   const rules = h('div', { class: 'world-rules', hidden: true }, field('World', rulesName, 'world.name'));
@@ -65,6 +76,7 @@ function createForm(onCreated) {
       field('Keep counts as weights', weighted, 'learner.weighted'),
       field('α (penalty per literal)', alpha, 'learner.alpha'),
       field('p_min', pMin, 'learner.p_min'), field('p_min (default rule)', pMinDefault, 'learner.p_min_default')),
+    h('fieldset', {}, h('legend', {}, 'Policy'), field('Actions', policy, 'policy.kind'), planning),
     h('fieldset', {}, h('legend', {}, 'Session'), field('Seed', seed, 'seed'), field('Name', name, 'name')),
     formError, submit);
 
@@ -89,6 +101,9 @@ function createForm(onCreated) {
       seed: Number(seed.value),
     };
     if (name.value) body.name = name.value;
+    if (policy.value === 'plan') {
+      body.policy = { kind: 'plan', task: task.value, planner: planner.value, explore: Number(explore.value), random_steps: Number(randomSteps.value) };
+    }
     submit.disabled = true;
     try {
       const s = await api.post('/api/v1/sessions', body);
@@ -113,7 +128,8 @@ function describe(config) {
   const w = config.world;
   const world = w.kind === 'desk' ? `desk: ${w.scenario}` : w.kind === 'rules' ? `rules: ${w.name || 'uploaded'}` : 'data';
   const l = config.learner;
-  return `${world} · ${l.mode}${l.reduction !== 'none' ? ' + ' + l.reduction : ''} · seed ${config.seed}`;
+  const policy = config.policy?.kind === 'plan' ? ` · planning ${config.policy.task}` : '';
+  return `${world}${policy} · ${l.mode}${l.reduction !== 'none' ? ' + ' + l.reduction : ''} · seed ${config.seed}`;
 }
 
 export async function renderSessions(view) {

@@ -1,0 +1,82 @@
+// What the browser tests share: the real `rulelab serve` on a free port with a temporary
+// database, Debian's chromium driven by playwright-core, a console watch (an error in the page
+// fails the run), and a runner that screenshots failures into $ARTIFACTS.
+import { spawn } from 'node:child_process';
+import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+
+export const RULELAB = process.env.RULELAB || 'build/cli/rulelab';
+export const SOURCE = process.env.RULELAB_SOURCE_DIR || process.cwd();
+export const ARTIFACTS = process.env.ARTIFACTS || join(SOURCE, 'tests/web/artifacts');
+mkdirSync(ARTIFACTS, { recursive: true });
+export const tmp = mkdtempSync(join(tmpdir(), 'rulelab-web-'));
+const db = join(tmp, 'rulelab.db');
+
+export function startServer(port = 0, extra = []) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(RULELAB, ['serve', '--port', String(port), '--db', db, '--web', join(SOURCE, 'web'),
+      '--data', join(SOURCE, 'data'), '--openapi', join(SOURCE, 'api/openapi.yaml'), ...extra],
+    { stdio: ['ignore', 'pipe', 'inherit'] });
+    let out = '';
+    proc.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/http:\/\/[^:]+:(\d+)\//);
+      if (m) resolve({ proc, port: Number(m[1]) });
+    });
+    proc.on('exit', (code) => reject(new Error(`server exited with ${code}: ${out}`)));
+  });
+}
+
+export function stop(server) {
+  return new Promise((resolve) => {
+    server.proc.removeAllListeners('exit');
+    server.proc.on('exit', resolve);
+    server.proc.kill('SIGTERM');
+  });
+}
+
+// The browser, one context and its console watch. `allow` (a function of the message text)
+// tells the expected errors, e.g. the 4xx a test provokes.
+export async function openBrowser(allow = () => false) {
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const consoleErrors = [];
+  context.on('console', (m) => {
+    if (m.type() === 'error' && !allow(m.text())) consoleErrors.push(m.text());
+  });
+  context.on('weberror', (e) => consoleErrors.push(String(e.error())));
+  return { browser, context, consoleErrors, page: await context.newPage() };
+}
+
+// Runs the tests in order; exits 1 when one failed or the page logged an error.
+export async function run(tests, { browser, page, consoleErrors }, servers) {
+  let failed = 0;
+  for (const t of tests) {
+    const t0 = Date.now();
+    try {
+      await t.fn();
+      console.log(`ok     ${t.name} (${Date.now() - t0} ms)`);
+    } catch (err) {
+      failed++;
+      console.log(`FAILED ${t.name}\n${err.stack}`);
+      await page.screenshot({ path: join(ARTIFACTS, `failed-${failed}.png`), fullPage: true }).catch(() => {});
+    }
+  }
+  if (consoleErrors.length) {
+    failed++;
+    console.log(`FAILED no console errors:\n${consoleErrors.join('\n')}`);
+  } else {
+    console.log('ok     no console errors');
+  }
+  await browser.close();
+  for (const s of servers()) await stop(s);
+  rmSync(tmp, { recursive: true, force: true });
+  console.log(failed ? `${failed} failed` : 'all passed');
+  process.exit(failed ? 1 : 0);
+}
