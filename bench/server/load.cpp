@@ -5,7 +5,7 @@
 // the steps after the last one it has (`?since=N`), as a polling client would. Reports per
 // request kind the count, failures and latency percentiles; exits 1 if any request failed.
 //   build/bench/server/server_load --port 8080 --sessions 8 --clients 50 --seconds 20
-//       [--world desk|rules] [--interval-ms 100] [--history full|since]
+//       [--world desk|rules] [--interval-ms 100] [--history full|since] [--policy random|plan]
 #include <httplib.h>
 
 #include <algorithm>
@@ -49,7 +49,7 @@ double Ms(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   int port = 8080, sessions = 8, clients = 50, seconds = 20, interval_ms = 100;
-  std::string world = "desk", history = "full";
+  std::string world = "desk", history = "full", policy = "random";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--port")) port = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--sessions")) sessions = std::atoi(argv[i + 1]);
@@ -58,13 +58,21 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--world")) world = argv[i + 1];
     if (!std::strcmp(argv[i], "--interval-ms")) interval_ms = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--history")) history = argv[i + 1];
+    if (!std::strcmp(argv[i], "--policy")) policy = argv[i + 1];
+  }
+  if (policy != "random" && policy != "plan") {
+    std::fprintf(stderr, "--policy: expected 'random' or 'plan'\n");
+    return 2;
   }
   if (history != "full" && history != "since") {
     std::fprintf(stderr, "--history: expected 'full' or 'since'\n");
     return 2;
   }
-  const std::string body = world == "desk" ? R"({"world":{"kind":"desk","scenario":"thesis"}})"
-                                           : R"({"world":{"kind":"rules","name":"slippery"}})";
+  // A planning session plans every step (a PRADA decision, 500 samples) on the step workers.
+  const std::string policy_json = policy == "plan" ? R"(,"policy":{"kind":"plan","task":"tower:3"})" : "";
+  const std::string body = (world == "desk" ? R"({"world":{"kind":"desk","scenario":"thesis"})"
+                                            : R"({"world":{"kind":"rules","name":"slippery"})") +
+                           policy_json + "}";
   std::vector<std::string> ids;
   {
     httplib::Client c("127.0.0.1", port);
