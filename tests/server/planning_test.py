@@ -120,8 +120,7 @@ class PlanningTest(unittest.TestCase):
     def test_a_random_session_records_its_predictions_too(self):
         sid = self.create({"world": {"kind": "rules", "name": "slippery"}, "seed": 5})["id"]
         self.assertEqual(self.episodes(sid)["episodes"], [])
-        for _ in range(3):
-            self.server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+        self.server.step(sid, 3)
         for r in self.history(sid):
             self.assertEqual((r["policy"], r["decision"]), ("random", "random"))
             self.assertNotIn("episode", r)
@@ -199,21 +198,18 @@ class PlanningTest(unittest.TestCase):
 
 class PlanningPersistenceTest(unittest.TestCase):
     def reads(self, server, sid):
+        """Everything a restore must give back, but the times."""
         history = server.json("GET", f"/api/v1/sessions/{sid}/history", expect=200)[1]["history"]
         episodes = server.json("GET", f"/api/v1/sessions/{sid}/episodes", expect=200)[1]
         rules = server.request("GET", f"/api/v1/sessions/{sid}/rules?format=prada")[2]
         state = server.request("GET", f"/api/v1/sessions/{sid}/state?format=prada")[2]
         return without_times(history), episodes_without_times(episodes), rules, state
 
-    def run_steps(self, server, sid, n):
-        for _ in range(n):
-            server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
-
     def test_kill_minus_nine_mid_episode_then_restart_continues_bit_for_bit(self):
         straight = Server()
         try:
             sid = straight.json("POST", "/api/v1/sessions", PLANNING, expect=201)[1]["id"]
-            self.run_steps(straight, sid, 45)
+            straight.step(sid, 45)
             expected = self.reads(straight, sid)
         finally:
             straight.stop()
@@ -226,10 +222,10 @@ class PlanningPersistenceTest(unittest.TestCase):
         server = Server()
         try:
             sid = server.json("POST", "/api/v1/sessions", PLANNING, expect=201)[1]["id"]
-            self.run_steps(server, sid, kill)
+            server.step(sid, kill)
             server.kill()
             server.restart()
-            self.run_steps(server, sid, 45 - kill)
+            server.step(sid, 45 - kill)
             got = self.reads(server, sid)
             self.assertEqual(got[0], expected[0])
             self.assertEqual(got[1:], expected[1:])

@@ -97,6 +97,11 @@ class Server:
             raise AssertionError(f"{method} {path}: {status} (expected {expect}): {content[:500]!r}")
         return status, (json.loads(content) if content and headers.get("content-type", "").startswith("application/json") else None)
 
+    def step(self, sid, n=1):
+        """n steps of session `sid`, one request each (each answered when its step is done)."""
+        for _ in range(n):
+            self.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+
     def wait_job(self, job_id, timeout=120):
         deadline = time.time() + timeout
         while time.time() < deadline:
