@@ -28,11 +28,12 @@ Status Serve(const ServeCommand& command) {
   for (const auto& p : app->restore_problems()) std::fprintf(stderr, "rulelab: not restored: %s\n", p.c_str());
   if (command.demo && app->num_sessions() == 0) {
     // The demo: the thesis's desk scenario, incremental learning with exact reduction, and an
-    // agent that acts at random for 100 steps, then plans towers of three with what it learned.
+    // agent that acts at random for 100 steps, then plans towers of three with what it learned
+    // (episodes of 30 steps; 200 samples keep a decision on the desk world's learned rules short).
     RULELAB_ASSIGN_OR_RETURN(const api::SessionRequest request,
                              api::SessionRequestFromBody(
                                  R"({"name":"demo: learning to build a tower","world":{"kind":"desk","scenario":"thesis"},)"
-                                 R"("policy":{"kind":"plan","task":"tower:3","random_steps":100,"max_steps":20}})"));
+                                 R"("policy":{"kind":"plan","task":"tower:3","random_steps":100,"max_steps":30,"samples":200}})"));
     auto demo = app->NewSession(request);
     if (!demo.ok()) std::fprintf(stderr, "rulelab: no demo session: %s\n", demo.error().message().c_str());
   }
