@@ -171,6 +171,25 @@ class PlanningTest(unittest.TestCase):
         self.error("POST", f"/api/v1/sessions/{rid}/plan", {}, 400, "goal")
         self.server.json("POST", f"/api/v1/sessions/{rid}/plan", {"goal": "on(11 12)"}, expect=200)
 
+    def test_episodes_of_a_desk_world_replay_frame_by_frame(self):
+        sid = self.create({"policy": {"kind": "plan", "task": "tower:3", "max_steps": 2, "reset_walk": 1,
+                                      "samples": 50}})["id"]
+        self.server.step(sid, 2)
+        path = f"/api/v1/sessions/{sid}/episodes"
+        self.assertEqual([(e["index"], e["steps"], e["over"]) for e in self.episodes(sid)["episodes"]],
+                         [(0, 2, True), (1, 0, False)])
+        template = "/api/v1/sessions/{id}/episodes/{episode}/replay"
+        _, done = self.server.json("GET", f"{path}/0/replay?width=64&height=64", expect=200)
+        CONTRACT.validate("GET", template, 200, done)
+        self.assertEqual((len(done["frames"]), done["width"], done["height"]), (3, 64, 64))  # start + 2 steps
+        self.assertNotEqual(done["frames"][0]["png"], done["frames"][2]["png"])
+        _, begun = self.server.json("GET", f"{path}/1/replay?width=64&height=64", expect=200)
+        self.assertEqual(len(begun["frames"]), 1)
+        self.assertEqual(self.server.request("GET", f"{path}/9/replay")[0], 404)
+        self.assertEqual(self.server.request("GET", f"{path}/0/replay?camera=moon")[0], 400)
+        rules = self.create({"world": {"kind": "rules", "name": "slippery"}, "policy": POLICY})["id"]
+        self.assertEqual(self.server.request("GET", f"/api/v1/sessions/{rules}/episodes/0/replay")[0], 422)
+
     def test_bad_policies_are_named(self):
         world = {"kind": "rules", "name": "slippery"}
         cases = [
