@@ -104,10 +104,12 @@ class Session {
   // Planning (session_plan.cpp). The episodes so far, the running one last (none for random
   // sessions).
   std::vector<api::EpisodeSummary> Episodes() const;
-  // The scenes of episode `index`: its start, then the world after each of its steps; empty
-  // when the world has no scenes or the episode is not among the last kKeptEpisodeScenes.
+  // The scenes of episode `index`: its start, then the world after each of its steps (the
+  // first kMaxEpisodeScenes, what a replay draws at most); empty when the world has no scenes or
+  // the episode is not among the last kKeptEpisodeScenes.
   std::vector<Scene> EpisodeScenes(int index) const;
   static constexpr size_t kKeptEpisodeScenes = 20;
+  static constexpr size_t kMaxEpisodeScenes = 240;  // render::kMaxReplayFrames
   // A plan for the request's goal (or the planning session's current task) in the current
   // state with the current rules, acting on nothing and storing nothing. Thread-safe, and
   // independent of a running step (it plans on copies of what is published); slow (a planner

@@ -5,9 +5,12 @@
 #include "engine/experiment/experiment.h"
 #include "engine/logic/prediction.h"
 #include "engine/world/rules_world.h"
+#include "render/renderer_pool.h"
 #include "server/session.h"
 
 namespace rulelab::server {
+
+static_assert(Session::kMaxEpisodeScenes == render::kMaxReplayFrames, "an episode keeps what a replay can draw");
 
 namespace {
 
@@ -77,9 +80,6 @@ Status Session::CreateAgent(const WorldFactory& factory) {
     return Error(ErrorCode::kSemantic, "policy.task: " + s.error().message(), "policy.task");
   }
   const World* w = agent_->world();
-  if (w->state().objects().size() > env_.limits.max_objects) {
-    return Error::InvalidArgument("the world has too many objects", "world");
-  }
   std::lock_guard<std::mutex> lock(mu_);
   state_ = w->state();
   actions_ = w->Actions();
@@ -173,7 +173,7 @@ void Session::PublishAgentLocked(const HistoryRecord& r, AgentView view) {
   e.success = r.goal_reached;
   if (view.after) {
     auto it = episode_scenes_.find(r.episode);
-    if (it != episode_scenes_.end()) it->second.push_back(*view.after);
+    if (it != episode_scenes_.end() && it->second.size() < kMaxEpisodeScenes) it->second.push_back(*view.after);
   }
   frames_ = std::move(view.frames);
   if (view.next_begun) PublishEpisodeStartLocked(view.next_index, *view.next_task, std::move(view.next_start), r.step + 1);
