@@ -126,6 +126,9 @@ class Agent {
   const World* world() const { return world_.get(); }
   const Task* task() const { return running_ ? &task_ : nullptr; }
   uint64_t steps_taken() const { return steps_taken_; }
+  // The plan the next decision gets as its hint (Planner::Plan): the last plan, when its first
+  // action was taken; empty otherwise.
+  const std::vector<GroundAtom>& hint() const { return hint_; }
 
  private:
   Status BeginEpisode();

@@ -168,17 +168,22 @@ TEST(Agent, ReplayingTheTakenStepsContinuesBitForBit) {
   for (const TakenStep& t : taken) ASSERT_OK(b.Replay(t));
   EXPECT_EQ(a.world()->state(), b.world()->state());
   EXPECT_EQ(a.steps_taken(), b.steps_taken());
+  EXPECT_EQ(a.hint(), b.hint());
+  bool hinted = false;
   for (int i = 0; i < 15; ++i) {
+    hinted = hinted || !a.hint().empty();
     auto ra = a.Step();
     auto rb = b.Step();
     ASSERT_OK(ra);
     ASSERT_OK(rb);
+    EXPECT_EQ(a.hint(), b.hint());
     EXPECT_EQ(ra.value().decision, rb.value().decision);
     EXPECT_EQ(ra.value().action, rb.value().action);
     EXPECT_EQ(ra.value().plan, rb.value().plan);
     EXPECT_EQ(ra.value().experience.post, rb.value().experience.post);
   }
   EXPECT_EQ(a.finished().size(), b.finished().size());
+  EXPECT_TRUE(hinted);  // the hint was part of what the replay had to restore
   // A step that is not the agent's own fails to replay.
   Agent c(b_setup.make, *b_setup.tasks, *b_setup.planner, nullptr, b_setup.params);
   TakenStep wrong = taken.front();
