@@ -21,3 +21,11 @@ add_test(NAME server.hostile
 set_tests_properties(server.hostile PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 300)
+
+# Planning sessions (issue 12): policy, plans, episodes, exact restore.
+add_test(NAME server.planning
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/planning_test.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server.planning PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 600)
