@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev libosmesa6-dev libpng-dev
-  libcpp-httplib-dev libsqlite3-dev libnauty2-dev
+  libcpp-httplib-dev libsqlite3-dev libnauty2-dev libbrotli-dev zlib1g-dev
 )
 # Extras for the test suite: the fuzzers (clang + libFuzzer runtime) and the browser tests.
 if [[ "${1:-}" == "--test" ]]; then
