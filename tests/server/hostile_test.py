@@ -176,8 +176,9 @@ class SlowClientTest(HostileTest):
         try:
             for s in streams:
                 self.assertIn(b"event: hello", read_some(s, b"event: hello"))
-            extra = raw_exchange(self.server.port, f"GET /api/v1/sessions/{sid}/events HTTP/1.1\r\n\r\n".encode(),
-                                 read_until_close=False)
+            # Read until the server closes (its idle deadline, 1 s here): head and body may come
+            # in separate writes, as they do under the sanitizers.
+            extra = raw_exchange(self.server.port, f"GET /api/v1/sessions/{sid}/events HTTP/1.1\r\n\r\n".encode())
             self.assertEqual(status_of(extra), 503, extra)
             self.assertIn(b"too_many_streams", extra)
             self.assertLess(self.health_ms(), 500)  # requests still find a thread
