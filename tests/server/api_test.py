@@ -447,7 +447,7 @@ class PersistenceTest(unittest.TestCase):
 
     def test_an_interrupted_experiment_runs_again_after_a_restart(self):
         body = {"world": {"kind": "rules", "name": "slippery"}, "settings": ["batch", "incremental+exact"],
-                "runs": 16, "steps": 100, "seed": 5, "learner": {"alpha": 0.7}}
+                "runs": 2, "steps": 60, "seed": 5, "learner": {"alpha": 0.7}}
         straight = Server()
         try:
             eid = straight.json("POST", "/api/v1/experiments", body, expect=202)[1]["experiment"]["id"]
@@ -462,7 +462,8 @@ class PersistenceTest(unittest.TestCase):
                     _, started = server.json("POST", "/api/v1/experiments", body, expect=202)
                     eid = started["experiment"]["id"]
                     self.assertEqual(started["experiment"]["request"]["learner"]["alpha"], 0.7)
-                    time.sleep(0.2)
+                    # Interrupted at once: the experiment takes ~0.5 s in Release (much longer
+                    # under the sanitizers), so it is still running here.
                     _, before = server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
                     self.assertEqual(before["experiment"]["status"], "running")  # else this tests nothing
                     getattr(server, interrupt)()  # kill -9, or SIGTERM: either way mid-run
