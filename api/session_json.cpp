@@ -324,20 +324,17 @@ Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
   }
 }
 
-void HistoryText::Append(std::string_view record_text) {
-  if (!records_.empty()) records_ += ',';
-  starts_.push_back(records_.size());
-  records_ += record_text;
-}
-
-std::string HistoryText::Body(size_t from) const {
+std::string HistoryBody(const std::vector<std::string>& record_texts) {
   static constexpr std::string_view kOpen = "{\"history\":[", kClose = "]}";
+  size_t size = kOpen.size() + kClose.size() + record_texts.size();
+  for (const std::string& t : record_texts) size += t.size();
   std::string body;
-  const std::string_view records =
-      from < starts_.size() ? std::string_view(records_).substr(starts_[from]) : std::string_view();
-  body.reserve(kOpen.size() + records.size() + kClose.size());
+  body.reserve(size);
   body += kOpen;
-  body += records;
+  for (size_t i = 0; i < record_texts.size(); ++i) {
+    if (i > 0) body += ',';
+    body += record_texts[i];
+  }
   body += kClose;
   return body;
 }

@@ -117,20 +117,10 @@ std::string HistoryRecordText(const HistoryRecord& r);
 // The stored form back; kInternal when it is malformed (the store is ours).
 Result<HistoryRecord> HistoryRecordFromText(std::string_view text);
 
-// A session's history as the body of GET .../history, {"history":[record...]}, kept as the
-// records' texts so that reading a long history costs a copy, not a serialisation.
-// Not thread-safe: the session guards it.
-class HistoryText {
- public:
-  void Append(std::string_view record_text);
-  // The body with the records from index `from` on (none when `from` >= size()).
-  std::string Body(size_t from) const;
-  size_t size() const { return starts_.size(); }
-
- private:
-  std::string records_;        // the records' texts, comma-separated
-  std::vector<size_t> starts_; // where each record's text starts in records_
-};
+// A session's history as the body of GET .../history, {"history":[record...]}, from the
+// records' texts (HistoryRecordText), so that reading a long history costs copies, not a
+// serialisation.
+std::string HistoryBody(const std::vector<std::string>& record_texts);
 
 // The stored forms of a session (server/store.h): its normalised creation request, each
 // step's experience and the random agent's generator state after it, and learner snapshots.

@@ -22,6 +22,10 @@ void AddServeCommand(CLI::App& app) {
                   "require 'Authorization: Bearer <token>' for every request but /api/v1/health");
   cmd->add_flag("--public-read", s.public_read, "with --token: reads stay open, only changes need the token");
   cmd->add_option("--max-sessions", s.limits.max_sessions, "sessions held at most")->capture_default_str();
+  cmd->add_option("--cached-steps", s.limits.cached_steps,
+                  "history records a session keeps in memory; older ones are read from the database")
+      ->check(CLI::Range(size_t{1}, size_t{1} << 20))
+      ->capture_default_str();
   cmd->add_option("--max-objects", s.limits.max_objects, "objects per world at most")->capture_default_str();
   cmd->add_option("--max-steps-per-request", s.limits.max_steps_per_request, "steps one request may ask for")
       ->capture_default_str();

@@ -1,8 +1,33 @@
 #include "server/metrics.h"
 
+#include <malloc.h>
+#include <unistd.h>
+
 #include <cstdio>
 
 namespace rulelab::server {
+
+namespace {
+
+// The process's resident set (VmRSS), from /proc/self/statm; 0 where it cannot be read.
+unsigned long long ResidentBytes() {
+  unsigned long long pages_total = 0, pages_resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%llu %llu", &pages_total, &pages_resident) != 2) pages_resident = 0;
+    std::fclose(f);
+  }
+  return pages_resident * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE));
+}
+
+// Bytes the allocator has handed out and not had back (glibc's mallinfo2: small blocks plus
+// mmapped ones). Beside the resident set it tells a leak (this grows) from memory the
+// allocator keeps for reuse (only the resident set grows).
+unsigned long long HeapInUseBytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<unsigned long long>(m.uordblks + m.hblkhd);
+}
+
+}  // namespace
 
 void Metrics::Request(const std::string& route, const std::string& method, int status, double seconds) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -61,6 +86,8 @@ std::string Metrics::Exposition(size_t sessions, size_t experiments_running, siz
   gauge("rulelab_learn_seconds_total", "counter", "Time spent learning.", "%.9g", learn_seconds_);
   gauge("rulelab_experiments_running", "gauge", "Experiments in progress.", "%zu", experiments_running);
   gauge("rulelab_event_subscribers", "gauge", "Open event streams.", "%zu", event_subscribers);
+  gauge("rulelab_process_resident_bytes", "gauge", "The server's resident memory.", "%llu", ResidentBytes());
+  gauge("rulelab_heap_in_use_bytes", "gauge", "Heap memory allocated and not freed.", "%llu", HeapInUseBytes());
   return out;
 }
 

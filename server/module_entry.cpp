@@ -2,6 +2,7 @@
 // visibility and links its static libraries with --exclude-libs, so these are all it exports.
 #include "server/module.h"
 
+#include <malloc.h>
 #include <signal.h>
 
 #include <cstdio>
@@ -18,6 +19,11 @@ Status Serve(const ServeCommand& command) {
     for (const auto& r : App::Routes()) std::printf("%s %s\n", r.method.c_str(), r.path.c_str());
     return Status::Ok();
   }
+  // A few malloc arenas, not glibc's eight per core: the server's many threads (connections,
+  // workers, streams) would otherwise each keep an arena's worth of freed memory, and the
+  // resident set would creep up with every thread that ever served a session
+  // (docs/reliability.md, "Memory"). Set before the first thread starts.
+  mallopt(M_ARENA_MAX, 2);
   // Signals are taken by one thread that stops the server cleanly.
   sigset_t signals;
   sigemptyset(&signals);

@@ -16,6 +16,9 @@ struct ServerLimits {
   size_t max_body_bytes = 8u << 20;     // 8 MiB
   size_t max_experiments = 100;
   int snapshot_interval = 25;           // steps between stored learner snapshots
+  // The steps whose history records a session keeps in memory (the latest); the records and
+  // experiences of older steps are read back from the store when asked for.
+  size_t cached_steps = 1024;
 };
 
 struct ServerOptions {

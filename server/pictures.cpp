@@ -64,6 +64,11 @@ Result<Snapshot> Pictures::Take(const std::string& session, int64_t step, const 
   return picture;
 }
 
+void Pictures::Forget(const std::string& session) {
+  std::lock_guard<std::mutex> lock(mu_);
+  cache_.erase(session);
+}
+
 Result<std::string> Pictures::Replay(int64_t step, const Scene& scene, std::vector<Scene> frames,
                                      const PictureRequest& r) {
   RULELAB_ASSIGN_OR_RETURN(render::RenderOptions options, Options(scene, r));

@@ -57,6 +57,8 @@ class Pictures {
   // The body of GET .../replay (api::ReplayBody): `frames` (at most render::kMaxReplayFrames
   // are drawn) framed by the camera for `scene`, the session's scene now.
   Result<std::string> Replay(int64_t step, const Scene& scene, std::vector<Scene> frames, const PictureRequest& r);
+  // Drops what is kept for session `session` (it was deleted).
+  void Forget(const std::string& session);
 
  private:
   // The renderers, made on first use: the one place that makes them.

@@ -117,9 +117,15 @@ Status Session::Persist(const HistoryRecord& r, const std::string& record_json, 
   return env_.store->AppendStep(id_, s, snapshot);
 }
 
-void Session::AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json) {
+void Session::AppendHistoryLocked(const HistoryRecord& r, std::string record_json) {
+  ++steps_;
   history_.push_back(r);
-  history_text_.Append(record_json);
+  history_texts_.push_back(std::move(record_json));
+  const size_t cached = std::max<size_t>(1, env_.limits.cached_steps);
+  while (history_.size() > cached) {
+    history_.pop_front();
+    history_texts_.pop_front();
+  }
 }
 
 void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e, AgentView* view) {
@@ -127,7 +133,6 @@ void Session::Publish(const HistoryRecord& r, const std::string& record_json, Ex
   if (view) {
     std::lock_guard<std::mutex> lock(mu_);
     AppendHistoryLocked(r, record_json);
-    experiences_.push_back(std::move(e));
     rules_ = std::move(rules);
     PublishAgentLocked(r, std::move(*view));
     return;
@@ -137,8 +142,7 @@ void Session::Publish(const HistoryRecord& r, const std::string& record_json, Ex
   std::vector<Scene> frames = world_ ? world_->ReplayFrames() : std::vector<Scene>{};
   std::lock_guard<std::mutex> lock(mu_);
   AppendHistoryLocked(r, record_json);
-  state_ = world_ ? world_->state() : e.post;
-  experiences_.push_back(std::move(e));
+  state_ = world_ ? world_->state() : std::move(e.post);
   rules_ = std::move(rules);
   actions_ = std::move(actions);
   scene_ = std::move(scene);
@@ -230,8 +234,8 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
     RULELAB_ASSIGN_OR_RETURN(Rng::State rng, api::RngStateFromText(s.agent_rng));
     agent_rng_.SetState(rng);
     std::lock_guard<std::mutex> lock(mu_);
-    AppendHistoryLocked(r, api::HistoryRecordText(r));
-    experiences_.push_back(e);
+    AppendHistoryLocked(r, s.record);
+    if (!world_) state_ = e.post;
     if (view) PublishAgentLocked(r, std::move(*view));
   }
   if (planner_) planner_->SetRules(learner_->rules());
@@ -243,17 +247,40 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
     actions_ = world_->Actions();
     scene_ = world_->SceneNow();
     frames_ = world_->ReplayFrames();
-  } else if (!experiences_.empty()) {
-    state_ = experiences_.back().post;
   }
   rules_ = learner_->rules();
   return Status::Ok();
 }
 
-std::vector<HistoryRecord> Session::History(int64_t since) const {
-  std::lock_guard<std::mutex> lock(mu_);
-  const size_t from = static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size())));
-  return {history_.begin() + static_cast<std::ptrdiff_t>(from), history_.end()};
+Result<std::vector<std::string>> Session::RecordTexts(int64_t since) const {
+  std::vector<std::string> texts;
+  int64_t first_cached = 0;  // the step of the first cached record
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    first_cached = steps_ - static_cast<int64_t>(history_texts_.size()) + 1;
+    const int64_t from = std::min(std::max(since + 1, first_cached), steps_ + 1);
+    for (auto it = history_texts_.begin() + (from - first_cached); it != history_texts_.end(); ++it) {
+      texts.push_back(*it);
+    }
+  }
+  if (since + 1 >= first_cached) return texts;
+  // Steps since + 1 .. first_cached - 1 were published before the cached ones, so they are
+  // stored (a step is stored before it is published).
+  RULELAB_ASSIGN_OR_RETURN(std::vector<std::string> older,
+                           env_.store->StepTexts(id_, Store::StepColumn::kRecord, since, first_cached - 1));
+  older.insert(older.end(), std::make_move_iterator(texts.begin()), std::make_move_iterator(texts.end()));
+  return older;
+}
+
+Result<std::vector<HistoryRecord>> Session::History(int64_t since) const {
+  RULELAB_ASSIGN_OR_RETURN(const std::vector<std::string> texts, RecordTexts(std::max<int64_t>(since, 0)));
+  std::vector<HistoryRecord> records;
+  records.reserve(texts.size());
+  for (const std::string& t : texts) {
+    RULELAB_ASSIGN_OR_RETURN(HistoryRecord r, api::HistoryRecordFromText(t));
+    records.push_back(std::move(r));
+  }
+  return records;
 }
 
 std::optional<HistoryRecord> Session::LastStep() const {
@@ -262,21 +289,30 @@ std::optional<HistoryRecord> Session::LastStep() const {
   return history_.back();
 }
 
-std::string Session::HistoryBody(int64_t since) const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return history_text_.Body(static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size()))));
+Result<std::string> Session::HistoryBody(int64_t since) const {
+  RULELAB_ASSIGN_OR_RETURN(const std::vector<std::string> texts, RecordTexts(std::max<int64_t>(since, 0)));
+  return api::HistoryBody(texts);
 }
 
 size_t Session::NumExperiences() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return experiences_.size();
+  return static_cast<size_t>(steps_);
 }
 
-std::vector<Experience> Session::Experiences(size_t offset, size_t limit) const {
-  std::lock_guard<std::mutex> lock(mu_);
-  if (offset >= experiences_.size()) return {};
-  const size_t end = std::min(experiences_.size(), offset + limit);
-  return {experiences_.begin() + static_cast<long>(offset), experiences_.begin() + static_cast<long>(end)};
+Result<std::vector<Experience>> Session::Experiences(size_t offset, size_t limit) const {
+  const int64_t published = steps();
+  const int64_t after = static_cast<int64_t>(std::min<size_t>(offset, static_cast<size_t>(published)));
+  const int64_t upto = std::min<int64_t>(published, after + static_cast<int64_t>(std::min<size_t>(limit, 1u << 30)));
+  if (upto <= after) return std::vector<Experience>{};
+  RULELAB_ASSIGN_OR_RETURN(const std::vector<std::string> texts,
+                           env_.store->StepTexts(id_, Store::StepColumn::kExperience, after, upto));
+  std::vector<Experience> out;
+  out.reserve(texts.size());
+  for (const std::string& t : texts) {
+    RULELAB_ASSIGN_OR_RETURN(Experience e, api::ExperienceFromText(*vocabulary_, t, "experience"));
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 State Session::CurrentState() const {
@@ -291,7 +327,7 @@ RuleSet Session::Rules() const {
 
 Session::PublishedRules Session::RulesWithStep() const {
   std::lock_guard<std::mutex> lock(mu_);
-  PublishedRules p{rules_, static_cast<int64_t>(history_.size()), {}};
+  PublishedRules p{rules_, steps_, {}};
   if (!history_.empty()) p.changed = history_.back().changed_rules;
   return p;
 }
@@ -313,7 +349,7 @@ std::vector<Scene> Session::LastActionFrames() const {
 
 int64_t Session::steps() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return static_cast<int64_t>(history_.size());
+  return steps_;
 }
 
 }  // namespace rulelab::server

@@ -5,6 +5,11 @@
 // What readers see (history, experiences, state, rules, scene) is published under a short
 // lock at the end of each step, so a GET never waits for a step to finish.
 //
+// Memory: a session keeps the history records of its latest `limits.cached_steps` steps; the
+// records and experiences of older steps are read back from the Store, which holds every step
+// that was published. What grows with its steps is the learner's experience set (a full
+// setting learns from all of them).
+//
 // Persistence: every step is appended to the Store in one transaction before it is
 // published; every `snapshot_interval` steps the learner's whole state goes with it. A
 // session is rebuilt after a restart by Restore(): the world replays the stored actions
@@ -21,6 +26,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -79,13 +85,15 @@ class Session {
   // Published views (thread-safe copies).
   // The records of the steps after `since` (all of them for 0): steps are numbered from 1 and
   // record i is step i + 1, so a client that polls with the last step it has gets only news.
-  std::vector<HistoryRecord> History(int64_t since = 0) const;
-  // The same as the body of GET .../history (api::HistoryText); each record is serialised
-  // once, when its step is published, so reading a long history under load costs a copy.
-  std::string HistoryBody(int64_t since = 0) const;
+  // Records older than the cached ones are read from the store: that read can fail (kIo).
+  Result<std::vector<HistoryRecord>> History(int64_t since = 0) const;
+  // The same as the body of GET .../history (api::HistoryBody); each record is serialised
+  // once, when its step is published, so reading a long history costs copies.
+  Result<std::string> HistoryBody(int64_t since = 0) const;
   std::optional<HistoryRecord> LastStep() const;  // none before the first step
   size_t NumExperiences() const;
-  std::vector<Experience> Experiences(size_t offset, size_t limit) const;
+  // The experiences of steps offset + 1 .. offset + limit (fewer at the end), from the store.
+  Result<std::vector<Experience>> Experiences(size_t offset, size_t limit) const;
   State CurrentState() const;
   RuleSet Rules() const;
   // The rules with the step that produced them and which of them that step made new, read
@@ -131,7 +139,9 @@ class Session {
   HistoryRecord Learn(const Experience& e, const std::string& action_text, double world_seconds);
   Status Persist(const HistoryRecord& r, const std::string& record_json, const Experience& e);
   void Publish(const HistoryRecord& r, const std::string& record_json, Experience e, AgentView* view = nullptr);
-  void AppendHistoryLocked(const HistoryRecord& r, const std::string& record_json);
+  void AppendHistoryLocked(const HistoryRecord& r, std::string record_json);
+  // The texts of the records after step `since`: those older than the cache from the store.
+  Result<std::vector<std::string>> RecordTexts(int64_t since) const;
   // Planning (session_plan.cpp).
   Status CreateAgent(const WorldFactory& factory);
   // What the acting world is now: the agent's in planning sessions, else the session's own.
@@ -168,9 +178,9 @@ class Session {
 
   // Published, guarded by mu_.
   mutable std::mutex mu_;
-  std::vector<HistoryRecord> history_;
-  api::HistoryText history_text_;
-  std::vector<Experience> experiences_;
+  int64_t steps_ = 0;                  // steps published
+  std::deque<HistoryRecord> history_;  // the latest steps' records, at most limits.cached_steps
+  std::deque<std::string> history_texts_;  // and their texts (api::HistoryRecordText)
   State state_;
   RuleSet rules_;
   std::vector<GroundAtom> actions_;

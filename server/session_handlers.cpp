@@ -1,4 +1,6 @@
 // Handlers of sessions: create, list, read, delete, step, and the reads of a session.
+#include <malloc.h>
+
 #include <cstdio>
 
 #include "api/server_json.h"
@@ -84,6 +86,11 @@ void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& 
   }
   s.events.Publish("session:" + session->id(), "deleted", api::SessionDeletedEvent(session->id()));
   s.events.CloseTopic("session:" + session->id());  // its streams end after "deleted"
+  s.pictures.Forget(session->id());
+  session.reset();
+  // The session's memory goes back to the system, not only to this thread's arena: a server
+  // that creates and deletes sessions for days keeps its resident set flat (docs/reliability.md).
+  malloc_trim(0);
   res.status = 204;
 }
 
@@ -169,8 +176,14 @@ void GetHistory(Services& s, const httplib::Request& req, httplib::Response& res
   if (!format.ok()) return SendError(res, format.error());
   auto since = IntParam(req, "since", 0, 0, 1LL << 40);
   if (!since.ok()) return SendError(res, since.error());
-  if (format.value() == "csv") return res.set_content(HistoryCsv(session->History(since.value())), "text/csv");
-  SendJson(res, 200, session->HistoryBody(since.value()));
+  if (format.value() == "csv") {
+    auto records = session->History(since.value());
+    if (!records.ok()) return SendError(res, records.error());
+    return res.set_content(HistoryCsv(records.value()), "text/csv");
+  }
+  auto body = session->HistoryBody(since.value());
+  if (!body.ok()) return SendError(res, body.error());
+  SendJson(res, 200, body.value());
 }
 
 void GetExperiences(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -183,9 +196,11 @@ void GetExperiences(Services& s, const httplib::Request& req, httplib::Response&
   auto limit = IntParam(req, "limit", 100, 1, 10000);
   if (!limit.ok()) return SendError(res, limit.error());
   const Vocabulary& v = session->vocabulary();
-  const auto page = session->Experiences(static_cast<size_t>(offset.value()), static_cast<size_t>(limit.value()));
-  if (format.value() == "prada") return res.set_content(prada::WriteExperiences(v, page), "text/plain");
-  SendJson(res, 200, api::ExperiencesBody(session->NumExperiences(), offset.value(), limit.value(), v, page));
+  const size_t total = session->NumExperiences();  // before the page, so that it holds them all
+  auto page = session->Experiences(static_cast<size_t>(offset.value()), static_cast<size_t>(limit.value()));
+  if (!page.ok()) return SendError(res, page.error());
+  if (format.value() == "prada") return res.set_content(prada::WriteExperiences(v, page.value()), "text/plain");
+  SendJson(res, 200, api::ExperiencesBody(total, offset.value(), limit.value(), v, page.value()));
 }
 
 void GetActions(Services& s, const httplib::Request& req, httplib::Response& res) {

@@ -204,7 +204,7 @@ Result<api::PlanAnswer> Session::Plan(const api::PlanRequest& request) const {
     state = state_;
     rules = rules_;
     task = task_;
-    step = static_cast<int64_t>(history_.size());
+    step = steps_;
   }
   if (!world_) return Error::Semantic("a data session has no world to plan in", "goal");
   if (request.goal) {

@@ -204,6 +204,21 @@ Result<std::vector<StoredStep>> Store::Steps(const std::string& session, int64_t
   return out;
 }
 
+Result<std::vector<std::string>> Store::StepTexts(const std::string& session, StepColumn column, int64_t after,
+                                                  int64_t upto) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement st(db_, column == StepColumn::kRecord
+                        ? "SELECT record FROM steps WHERE session = ? AND step > ? AND step <= ? ORDER BY step"
+                        : "SELECT experience FROM steps WHERE session = ? AND step > ? AND step <= ? ORDER BY step");
+  if (!st.ok()) return DbError(db_, "read steps");
+  st.Bind(1, session).Bind(2, after).Bind(3, upto);
+  std::vector<std::string> out;
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) out.push_back(st.Text(0));
+  if (rc != SQLITE_DONE) return DbError(db_, "read steps");
+  return out;
+}
+
 Result<std::optional<std::pair<int64_t, std::string>>> Store::LatestSnapshot(const std::string& session) {
   std::lock_guard<std::mutex> lock(mutex_);
   Statement st(db_, "SELECT step, learner FROM snapshots WHERE session = ? ORDER BY step DESC LIMIT 1");

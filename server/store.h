@@ -90,6 +90,11 @@ class Store {
   Status AppendStep(const std::string& session, const StoredStep& step,
                     const std::optional<std::string>& learner_snapshot);
   Result<std::vector<StoredStep>> Steps(const std::string& session, int64_t after = 0);
+  // One column of the steps `after` + 1 .. `upto`, in step order: their history records or
+  // their experiences (JSON). What a session no longer keeps in memory is read from here.
+  enum class StepColumn { kRecord, kExperience };
+  Result<std::vector<std::string>> StepTexts(const std::string& session, StepColumn column, int64_t after,
+                                             int64_t upto);
   // The latest snapshot: its step and the learner JSON; nullopt when there is none.
   Result<std::optional<std::pair<int64_t, std::string>>> LatestSnapshot(const std::string& session);
 

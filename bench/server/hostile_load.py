@@ -106,14 +106,19 @@ def cycles(args):
             call(port, "DELETE", f"/api/v1/sessions/{sid}")
         for _ in range(args.warmup):
             cycle()
-        before = rss_mb(proc.pid)
+        def heap_mb():
+            _, metrics = call(port, "GET", "/metrics")
+            return int(re.search(rb"rulelab_heap_in_use_bytes (\d+)", metrics).group(1)) / 1e6
+        before, heap_before = rss_mb(proc.pid), heap_mb()
         t0 = time.time()
         for i in range(args.cycles):
             cycle()
-        after = rss_mb(proc.pid)
+            if args.every and (i + 1) % args.every == 0:
+                print(f"  after {i + 1}: rss={rss_mb(proc.pid):.1f} MB heap in use={heap_mb():.1f} MB", flush=True)
+        after, heap_after = rss_mb(proc.pid), heap_mb()
         print(f"cycles={args.cycles} (after {args.warmup} warm-up) rss before={before:.1f} MB after={after:.1f} MB "
-              f"growth={after - before:.1f} MB ({1e3 * (after - before) / args.cycles:.2f} KB/cycle) "
-              f"time={time.time() - t0:.0f} s")
+              f"growth={after - before:.1f} MB ({1e3 * (after - before) / args.cycles:.2f} KB/cycle); "
+              f"heap in use before={heap_before:.1f} MB after={heap_after:.1f} MB; time={time.time() - t0:.0f} s")
     finally:
         proc.terminate()
         proc.wait()
@@ -129,6 +134,7 @@ def main():
     c = sub.add_parser("cycles")
     c.add_argument("--cycles", type=int, default=10000)
     c.add_argument("--warmup", type=int, default=200)
+    c.add_argument("--every", type=int, default=0, help="print RSS and heap every this many cycles")
     args = p.parse_args()
     slow(args) if args.mode == "slow" else cycles(args)
 

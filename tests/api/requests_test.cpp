@@ -270,17 +270,11 @@ TEST(StoredFormsTest, HistoryRecordsAndGeneratorStatesRoundTrip) {
   EXPECT_FALSE(RngStateFromText("[1,2,3,-4]").ok());
 }
 
-TEST(StoredFormsTest, TheHistoryBodyIsTheRecordsFromAStep) {
-  HistoryText h;
-  EXPECT_EQ(h.Body(0), R"({"history":[]})");
-  h.Append(R"({"step":1})");
-  h.Append(R"({"step":2})");
-  h.Append(R"({"step":3})");
-  EXPECT_EQ(h.Body(0), R"({"history":[{"step":1},{"step":2},{"step":3}]})");
-  EXPECT_EQ(h.Body(2), R"({"history":[{"step":3}]})");
-  EXPECT_EQ(h.Body(3), R"({"history":[]})");
-  EXPECT_EQ(h.Body(99), R"({"history":[]})");
-  EXPECT_EQ(h.size(), 3u);
+TEST(StoredFormsTest, TheHistoryBodyJoinsTheRecordsTexts) {
+  EXPECT_EQ(HistoryBody({}), R"({"history":[]})");
+  EXPECT_EQ(HistoryBody({R"({"step":1})"}), R"({"history":[{"step":1}]})");
+  EXPECT_EQ(HistoryBody({R"({"step":1})", R"({"step":2})", R"({"step":3})"}),
+            R"({"history":[{"step":1},{"step":2},{"step":3}]})");
 }
 
 TEST(AnswersTest, OneErrorBody) {

@@ -88,7 +88,7 @@ class ContractTest(ServerTest):
         # Every route is counted under its template with the status it answered, and the
         # exposition is whole, down to its last gauge.
         self.assertRegex(text, r'rulelab_http_requests_total\{route="/api/v1/openapi.yaml",method="GET",status="200"\} [1-9]')
-        self.assertRegex(text, r"rulelab_event_subscribers [0-9]+\n$")
+        self.assertRegex(text, r"rulelab_heap_in_use_bytes [0-9]+\n$")
 
 
 class SessionTest(ServerTest):

@@ -115,7 +115,8 @@ class MetricsTest(HostileTest):
         text = content.decode()
         self.assertTrue(text.endswith("\n"))
         for gauge in ("rulelab_sessions", "rulelab_steps_total", "rulelab_learn_seconds_total",
-                      "rulelab_experiments_running", "rulelab_event_subscribers"):
+                      "rulelab_experiments_running", "rulelab_event_subscribers",
+                      "rulelab_process_resident_bytes", "rulelab_heap_in_use_bytes"):
             self.assertIn(f"# TYPE {gauge} ", text)
             self.assertIsNotNone(metric(self.server, gauge), gauge)
         for line in text.splitlines():
@@ -394,6 +395,68 @@ class DamagedTest(unittest.TestCase):
             self.assertEqual([s["id"] for s in server.json("GET", "/api/v1/sessions", expect=200)[1]["sessions"]], [good])
         finally:
             server.stop()
+
+
+class MemoryTest(unittest.TestCase):
+    """Item 6: a live session kept its whole history and experiences in memory. It keeps the
+    latest --cached-steps records now; older records and every experience come from the store,
+    and what a client reads is the same either way, before and after a restart."""
+
+    TIMES = ("learn_ms", "step_ms", "plan_ms")  # the only fields two servers may differ in
+
+    def read_all(self, server, sid):
+        reads = {}
+        for since in (0, 1, 5, 8, 11, 12, 40):
+            history = server.json("GET", f"/api/v1/sessions/{sid}/history?since={since}", expect=200)[1]["history"]
+            reads[f"json since={since}"] = [{k: v for k, v in r.items() if k not in self.TIMES} for r in history]
+            csv = server.request("GET", f"/api/v1/sessions/{sid}/history?format=csv&since={since}")[2].decode()
+            rows = [line.split(",") for line in csv.splitlines()]
+            keep = [i for i, name in enumerate(rows[0]) if name not in self.TIMES]
+            reads[f"csv since={since}"] = [[row[i] for i in keep] for row in rows]
+        for offset, limit in ((0, 100), (0, 3), (4, 5), (10, 10), (12, 1), (50, 2)):
+            reads[f"experiences {offset}+{limit}"] = server.json(
+                "GET", f"/api/v1/sessions/{sid}/experiences?offset={offset}&limit={limit}", expect=200)[1]
+            reads[f"prada {offset}+{limit}"] = server.request(
+                "GET", f"/api/v1/sessions/{sid}/experiences?format=prada&offset={offset}&limit={limit}")[2]
+        return reads
+
+    def stepped(self, extra_args):
+        server = Server(extra_args=extra_args)
+        _, created = server.json("POST", "/api/v1/sessions", {"world": {"kind": "rules", "name": "slippery"}, "seed": 4},
+                                 expect=201)
+        sid = created["id"]
+        for _ in range(12):
+            server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+        return server, sid
+
+    def test_reads_beyond_the_cached_steps_come_from_the_store(self):
+        whole, sid = self.stepped([])
+        small, small_sid = self.stepped(["--cached-steps", "3"])
+        try:
+            self.assertEqual(sid, small_sid)
+            expected = self.read_all(whole, sid)
+            self.assertEqual(len(expected["json since=0"]), 12)  # else this tests nothing
+            self.assertEqual(len(expected["csv since=5"]), 1 + 7)
+            self.assertEqual(expected["experiences 0+100"]["total"], 12)
+            self.assertEqual(self.read_all(small, sid), expected)
+            small.kill()
+            small.restart()
+            self.assertEqual(self.read_all(small, sid), expected)
+            # Stepping on after the restart: the cache and the store still agree.
+            for server in (whole, small):
+                server.json("POST", f"/api/v1/sessions/{sid}/steps", {}, expect=200)
+            self.assertEqual(self.read_all(small, sid), self.read_all(whole, sid))
+        finally:
+            whole.stop()
+            small.stop()
+
+    def test_cached_steps_must_be_positive(self):
+        import subprocess
+        from support import RULELAB
+        out = subprocess.run([RULELAB, "serve", "--cached-steps", "0", "--port", "0", "--db", ":memory:"],
+                             capture_output=True, text=True, timeout=30)
+        self.assertNotEqual(out.returncode, 0)
+        self.assertIn("--cached-steps", out.stderr)
 
 
 class DiskFullTest(unittest.TestCase):
