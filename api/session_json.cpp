@@ -1,6 +1,8 @@
 #include "api/session_json.h"
 
+#include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 
 #include "api/json_check.h"
@@ -340,6 +342,88 @@ std::string HistoryText::Body(size_t from) const {
   body += records;
   body += kClose;
   return body;
+}
+
+// ---- history columns -------------------------------------------------------------------------
+
+Result<std::vector<std::string>> HistoryColumnFields(std::string_view list) {
+  std::vector<std::string> fields;
+  if (list.empty()) {
+    for (const char* f : kHistoryColumns) fields.emplace_back(f);
+    return fields;
+  }
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name(list.substr(start, comma - start));
+    const bool known = std::any_of(std::begin(kHistoryColumns), std::end(kHistoryColumns),
+                                   [&](const char* f) { return name == f; });
+    if (!known) {
+      std::string all;
+      for (const char* f : kHistoryColumns) all += std::string(all.empty() ? "" : ", ") + f;
+      return Error::InvalidArgument("fields: unknown field '" + name.substr(0, 64) + "' (one of " + all + ")",
+                                    "fields");
+    }
+    if (std::find(fields.begin(), fields.end(), name) != fields.end()) {
+      return Error::InvalidArgument("fields: '" + name + "' is given twice", "fields");
+    }
+    fields.push_back(name);
+    start = comma + 1;
+  }
+  return fields;
+}
+
+namespace {
+
+void AppendNumber(std::string& out, double x) {
+  if (!std::isfinite(x)) {
+    out += "null";
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+void AppendInteger(std::string& out, long long x) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+void AppendColumn(std::string& out, const std::vector<HistoryRecord>& records, const std::string& f) {
+  out += '[';
+  bool first = true;
+  for (const HistoryRecord& r : records) {
+    if (!first) out += ',';
+    first = false;
+    if (f == "step") AppendInteger(out, r.step);
+    else if (f == "learn_ms") AppendNumber(out, 1e3 * r.learn_seconds);
+    else if (f == "step_ms") AppendNumber(out, 1e3 * r.step_seconds);
+    else if (f == "score") AppendNumber(out, r.score);
+    else if (f == "experiences_seen") AppendInteger(out, static_cast<long long>(r.experiences_seen));
+    else if (f == "experiences_stored") AppendInteger(out, static_cast<long long>(r.experiences_stored));
+    else if (f == "rules") AppendInteger(out, static_cast<long long>(r.rules));
+    else if (f == "outcome_probability") AppendNumber(out, r.outcome_probability);
+    else if (f == "surprise") out += r.surprise ? "1" : "0";
+    else if (f == "reward") AppendNumber(out, r.reward);
+  }
+  out += ']';
+}
+
+}  // namespace
+
+std::string HistoryColumnsBody(const std::vector<HistoryRecord>& records, const std::vector<std::string>& fields) {
+  std::string out = "{\"count\":";
+  AppendInteger(out, static_cast<long long>(records.size()));
+  out += ",\"columns\":{";
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) out += ',';
+    out += '"' + fields[i] + "\":";
+    AppendColumn(out, records, fields[i]);
+  }
+  out += "}}";
+  return out;
 }
 
 // ---- stored forms ----------------------------------------------------------------------------

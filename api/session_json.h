@@ -132,6 +132,19 @@ class HistoryText {
   std::vector<size_t> starts_; // where each record's text starts in records_
 };
 
+// The history as columns, for charts of long sessions (GET .../history?format=columns):
+// {"count":N,"columns":{"<field>":[value per record], ...}}, a fraction of the records' JSON.
+// The fields a client may ask for are kHistoryColumns; a score of -inf is null. Numbers are
+// written in their shortest form that reads back exactly.
+inline constexpr const char* kHistoryColumns[] = {"step", "learn_ms", "step_ms", "score", "experiences_seen",
+                                                  "experiences_stored", "rules", "outcome_probability",
+                                                  "surprise", "reward"};
+// `list` is comma-separated field names (empty: all of kHistoryColumns). InvalidArgument (field
+// "fields") naming the first unknown or repeated one.
+Result<std::vector<std::string>> HistoryColumnFields(std::string_view list);
+// REQUIRES: `fields` from HistoryColumnFields.
+std::string HistoryColumnsBody(const std::vector<HistoryRecord>& records, const std::vector<std::string>& fields);
+
 // The stored forms of a session (server/store.h): its normalised creation request, each
 // step's experience and the random agent's generator state after it, and learner snapshots.
 // Reading them back fails with kInternal (or the error of the typed reader) when malformed.

@@ -165,10 +165,16 @@ void GetRules(Services& s, const httplib::Request& req, httplib::Response& res) 
 void GetHistory(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto session = SessionOr404(s, req, res);
   if (!session) return;
-  auto format = FormatParam(req, {"json", "csv"});
+  auto format = FormatParam(req, {"json", "csv", "columns"});
   if (!format.ok()) return SendError(res, format.error());
   auto since = IntParam(req, "since", 0, 0, 1LL << 40);
   if (!since.ok()) return SendError(res, since.error());
+  if (format.value() == "columns") {
+    // Charts of long sessions: a few numbers per step, not each record's JSON.
+    auto fields = api::HistoryColumnFields(Param(req, "fields", ""));
+    if (!fields.ok()) return SendError(res, fields.error());
+    return SendJson(res, 200, api::HistoryColumnsBody(session->History(since.value()), fields.value()));
+  }
   if (format.value() == "csv") return res.set_content(HistoryCsv(session->History(since.value())), "text/csv");
   SendJson(res, 200, session->HistoryBody(since.value()));
 }

@@ -56,6 +56,7 @@ export const api = {
   get: (path) => request('GET', path),
   post: (path, body) => request('POST', path, body ?? {}),
   del: (path) => request('DELETE', path),
+  patch: (path, body) => request('PATCH', path, body ?? {}),
   async text(path) {
     const res = await request('GET', path);
     return res.text();
@@ -80,13 +81,22 @@ export function subscribe(path, handlers, onOpen) {
   for (const [name, fn] of Object.entries(handlers)) {
     source.addEventListener(name, (e) => fn(JSON.parse(e.data)));
   }
-  return () => source.close();
+  // Leaving the view ends the stream and whatever it said about the connection.
+  return () => {
+    source.close();
+    if (status) status.textContent = '';
+  };
 }
 
 // The session's world picture: a PNG plus the label anchors the server sends in a header.
 export async function snapshot(id, { width, height, camera }) {
-  const res = await fetch(`/api/v1/sessions/${id}/snapshot.png?width=${width}&height=${height}&camera=${camera}`,
-    { headers: authHeaders() });
+  let res;
+  try {
+    res = await fetch(`/api/v1/sessions/${id}/snapshot.png?width=${width}&height=${height}&camera=${camera}`,
+      { headers: authHeaders() });
+  } catch (e) {
+    throw new ApiError(0, 'unreachable', 'The server cannot be reached: the picture is not current.', null);
+  }
   if (!res.ok) {
     let message = res.statusText;
     try { message = (await res.json()).error.message; } catch (_) { /* not JSON */ }

@@ -26,3 +26,8 @@ export function fmt(x, digits = 2) {
   if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
   return x.toFixed(digits);
 }
+
+// The document's title for a view: "<what> · rulelab".
+export function setTitle(what) {
+  document.title = what ? `${what} · rulelab` : 'rulelab';
+}

@@ -1,31 +1,76 @@
 // The session view: the world's picture with object ids, the controls, planning (planning.js),
 // the rule set, and the per-step charts, all kept live over the session's Server-Sent Events.
+//
+// Long sessions: the charts read the history as columns (GET .../history?format=columns), a
+// few numbers per step instead of each record's JSON, and take each step event as one appended
+// point (charts.js draws at most once per animation frame). Only the last few whole records are
+// read, for the planning panel.
 import { api, ApiError, download, snapshot, subscribe } from './api.js';
-import { lineChart, PALETTE } from './charts.js';
-import { h, clear, fmt } from './dom.js';
+import { stepChart, PALETTE } from './charts.js';
+import { h, clear, fmt, setTitle } from './dom.js';
 import { planningPanel } from './planning.js';
 import { defaultCard, ruleCard } from './rules.js';
+import { objectFilter, selectableLabels } from './picture.js';
 
 const PICTURE = { width: 640, height: 480 };
+const CHART_FIELDS = 'step,score,learn_ms,experiences_seen,experiences_stored,rules';
+const RECENT_RECORDS = 20;   // whole records the planning panel gets on (re)load
 
 export function renderSession(view, id) {
   clear(view);
-  let session = null;
+  let closed = false;
+  let cleanup = () => {};
+  setTitle(`Session ${id}`);
+  (async () => {
+    try {
+      const session = await api.get(`/api/v1/sessions/${encodeURIComponent(id)}`);
+      if (!closed) cleanup = sessionView(view, id, session, () => closed);
+    } catch (err) {
+      if (closed) return;
+      if (err instanceof ApiError && err.status === 404) notFound(view, id);
+      else view.append(h('p', { class: 'error', role: 'alert' }, err.message || String(err)));
+    }
+  })();
+  return () => {
+    closed = true;
+    cleanup();
+  };
+}
+
+// /#/sessions/<unknown>: says so, offers the list; no picture, no event stream.
+function notFound(view, id) {
+  setTitle('Session not found');
+  clear(view).append(h('section', { class: 'not-found', 'aria-labelledby': 'nf-title' },
+    h('h1', { id: 'nf-title' }, 'Session not found'),
+    h('p', {}, `There is no session “${id}” on this server: it may have been deleted, or the link is mistyped.`),
+    h('p', {}, h('a', { href: '#/' }, 'All sessions'))));
+}
+
+function sessionView(view, id, first, isClosed) {
+  let session = first;
   let running = false;
-  let history = [];
   let pictureBusy = false, picturePending = false, lastUrl = null;
+  let lastStep = 0;          // the last step the charts have
+  let job = null;            // the running step job {id, steps, start}
+  let jobTimer = null;
+  let selected = null;       // the object picked on the picture
+  let lastRules = null, lastState = null;
 
   const title = h('h1', {}, `Session ${id}`);
   const meta = h('p', { class: 'meta' });
   const message = h('p', { class: 'error', role: 'alert' });
+  const deleteButton = h('button', { type: 'button', class: 'danger' }, 'Delete session');
 
   // The picture, with ids over it; or the state as text for worlds without geometry.
   const img = h('img', { class: 'world', alt: 'The world after the last step', width: PICTURE.width, height: PICTURE.height });
-  const labels = h('div', { class: 'labels', 'aria-hidden': 'true' });
+  const labels = h('div', { class: 'labels' });
   const camera = h('select', { 'aria-label': 'Camera' }, ['front', 'side', 'top'].map((c) => h('option', { value: c }, c)));
   const replayButton = h('button', { type: 'button' }, 'Replay last action');
+  const replayStatus = h('span', { class: 'meta replay-status', role: 'status' });
+  const replayProgress = h('progress', { class: 'replay-progress', hidden: true, 'aria-label': 'Replay progress' });
+  const selection = h('p', { class: 'meta selection', role: 'status' });
   const picture = h('figure', { class: 'picture' }, h('div', { class: 'frame' }, img, labels),
-    h('figcaption', {}, h('label', {}, 'Camera ', camera), replayButton));
+    h('figcaption', {}, h('label', {}, 'Camera ', camera), replayButton, replayProgress, replayStatus));
   const stateText = h('pre', { class: 'state', 'aria-label': 'Current state' });
 
   // Controls.
@@ -33,15 +78,22 @@ export function renderSession(view, id) {
   const doButton = h('button', { type: 'button' }, 'Do action');
   const countInput = h('input', { type: 'number', min: 1, max: 10000, value: 10, 'aria-label': 'Number of random steps' });
   const runNButton = h('button', { type: 'button' }, 'Run random steps');
+  const leftText = h('span', { class: 'meta steps-left', role: 'status' });
   const runButton = h('button', { type: 'button', class: 'primary', 'aria-pressed': 'false' }, 'Run');
   const speed = h('input', { type: 'range', min: 1, max: 20, value: 4, 'aria-label': 'Steps per second' });
   const speedText = h('output', {}, '4 / s');
+  const jobProgress = h('progress', { max: 1, value: 0, 'aria-label': 'Job progress' });
+  const jobText = h('span', { class: 'meta', role: 'status' });
+  const cancelButton = h('button', { type: 'button' }, 'Cancel job');
+  const jobRow = h('div', { class: 'row job', hidden: true }, jobProgress, jobText, cancelButton);
   const controls = h('section', { class: 'controls', 'aria-label': 'Controls' },
     h('div', { class: 'row' }, actionSelect, doButton),
-    h('div', { class: 'row' }, countInput, runNButton),
+    h('div', { class: 'row' }, countInput, runNButton, leftText),
+    jobRow,
     h('div', { class: 'row' }, runButton, h('label', {}, 'Speed ', speed), speedText));
 
   // Rules and charts.
+  const rulesFilter = h('p', { class: 'meta rules-filter', role: 'status' });
   const rulesBox = h('section', { class: 'rules', 'aria-label': 'Learned rules', 'aria-live': 'polite' });
   const chartBox = h('section', { class: 'charts', 'aria-label': 'Charts' });
   const charts = {};
@@ -57,30 +109,44 @@ export function renderSession(view, id) {
   });
 
   view.append(h('div', { class: 'session-view' },
-    h('div', { class: 'heading' }, title, meta, message),
-    h('div', { class: 'left' }, picture, stateText, controls),
-    h('div', { class: 'right' }, planning.element, h('h2', {}, 'Rules'), rulesBox),
+    h('div', { class: 'heading' }, title, meta, message, h('div', { class: 'row' }, deleteButton)),
+    h('div', { class: 'left' }, picture, selection, stateText, controls),
+    h('div', { class: 'right' }, planning.element, h('h2', {}, 'Rules'), rulesFilter, rulesBox),
     chartBox, downloads));
 
   function setMessage(err) {
     message.textContent = err ? (err.message || String(err)) : '';
   }
 
+  const isData = () => session.config.world.kind === 'data';
+
   function showMeta() {
     const c = session.config;
     const world = c.world.kind === 'desk' ? `desk world · ${c.world.scenario}` : c.world.kind === 'rules' ? `rules world · ${c.world.name || 'uploaded'}` : 'uploaded data';
-    const policy = c.policy?.kind === 'plan' ? `planning ${c.policy.task}` : 'random actions';
+    const policy = isData() ? 'uploaded experiences' : c.policy?.kind === 'plan' ? `planning ${c.policy.task}` : 'random actions';
     meta.textContent = `${world} · ${policy} · ${c.learner.mode}${c.learner.reduction !== 'none' ? ' + ' + c.learner.reduction + ' reduction' : ''} · α ${c.learner.alpha} · seed ${c.seed} · ${session.steps} steps`;
+    if (session.steps_left !== undefined) {
+      leftText.textContent = `${session.steps_left} of ${session.steps + session.steps_left} experiences left`;
+      runNButton.disabled = runButton.disabled = session.steps_left === 0;
+    }
+    replayButton.disabled = session.steps === 0 || replaying;
+    replayButton.title = session.steps === 0 ? 'No action yet: step first' : '';
+  }
+
+  function showSession() {
+    title.textContent = session.name || `Session ${id}`;
+    setTitle(session.name || `Session ${id}`);
+    showMeta();
+    picture.hidden = session.config.world.kind !== 'desk';
+    actionSelect.disabled = doButton.disabled = !session.has_world;
+    const plan = session.config.policy?.kind === 'plan';
+    runNButton.textContent = isData() ? 'Feed next experiences' : plan ? 'Run steps' : 'Run random steps';
+    countInput.setAttribute('aria-label', isData() ? 'Number of experiences' : plan ? 'Number of steps' : 'Number of random steps');
   }
 
   async function loadSession() {
     session = await api.get(`/api/v1/sessions/${id}`);
-    title.textContent = session.name || `Session ${id}`;
-    showMeta();
-    picture.hidden = session.config.world.kind !== 'desk';
-    actionSelect.disabled = doButton.disabled = !session.has_world;
-    runNButton.textContent = session.config.policy?.kind === 'plan' ? 'Run steps' : 'Run random steps';
-    countInput.setAttribute('aria-label', session.config.policy?.kind === 'plan' ? 'Number of steps' : 'Number of random steps');
+    showSession();
   }
 
   async function loadActions() {
@@ -90,26 +156,56 @@ export function renderSession(view, id) {
     clear(actionSelect).append(...actions.map((a) => h('option', { value: a, selected: a === keep }, a)));
   }
 
-  async function loadRules() {
-    const r = await api.get(`/api/v1/sessions/${id}/rules`);
+  function showRules() {
+    const r = lastRules;
+    if (!r) return;
     const changed = new Set(r.changed);
+    const keep = selected === null || !lastState ? () => true : objectFilter(selected, lastState).rule;
     clear(rulesBox);
     if (!r.rules.length) rulesBox.append(h('p', { class: 'empty' }, 'No rules yet: only the default rule.'));
-    r.rules.forEach((rule, i) => rulesBox.append(ruleCard(rule, i, changed.has(i))));
+    let shown = 0;
+    r.rules.forEach((rule, i) => {
+      if (!keep(rule)) return;
+      shown++;
+      rulesBox.append(ruleCard(rule, i, changed.has(i)));
+    });
     rulesBox.append(defaultCard(r.default_rule));
+    rulesFilter.textContent = selected === null ? '' :
+      `${shown} of ${r.rules.length} rules could act on ${selected} now (its action's argument; deictic references not checked).`;
+  }
+
+  async function loadRules() {
+    lastRules = await api.get(`/api/v1/sessions/${id}/rules`);
+    showRules();
+  }
+
+  function showState() {
+    if (!lastState) return;
+    if (selected === null) {
+      stateText.textContent = lastState.text;
+      return;
+    }
+    stateText.textContent = objectFilter(selected, lastState).atoms.join(' ') || `(nothing holds of ${selected})`;
   }
 
   async function loadState() {
-    const s = await api.get(`/api/v1/sessions/${id}/state`);
-    stateText.textContent = s.text;
+    lastState = await api.get(`/api/v1/sessions/${id}/state`);
+    showState();
+    showRules();
+  }
+
+  // Clicking an id on the picture selects its object (again: no selection).
+  function select(objectId) {
+    selected = selected === objectId ? null : objectId;
+    for (const el of labels.querySelectorAll('.label')) el.classList.toggle('selected', Number(el.dataset.object) === selected);
+    for (const el of labels.querySelectorAll('.label')) el.setAttribute('aria-pressed', String(Number(el.dataset.object) === selected));
+    selection.textContent = selected === null ? '' : `Object ${selected} selected: the state and the rules show what concerns it. Click its id again to show all.`;
+    showState();
+    showRules();
   }
 
   function placeLabels(list) {
-    clear(labels);
-    for (const l of list) {
-      if (!l.visible) continue;
-      labels.append(h('span', { class: 'label', style: `left:${(100 * l.x) / PICTURE.width}%;top:${(100 * l.y) / PICTURE.height}%` }, String(l.id)));
-    }
+    clear(labels).append(...selectableLabels(list, PICTURE, selected, select));
   }
 
   async function loadPicture() {
@@ -134,70 +230,107 @@ export function renderSession(view, id) {
   let playing = false;
   async function play(frames, fps) {
     playing = true;
+    replayProgress.hidden = false;
+    replayProgress.max = Math.max(1, frames.length);
     try {
-      for (const frame of frames) {
-        img.src = `data:image/png;base64,${frame.png}`;
-        placeLabels(frame.labels);
+      for (let i = 0; i < frames.length; ++i) {
+        img.src = `data:image/png;base64,${frames[i].png}`;
+        placeLabels(frames[i].labels);
+        replayProgress.value = i + 1;
+        replayStatus.textContent = `frame ${i + 1} of ${frames.length}`;
         await new Promise((ok) => setTimeout(ok, 1000 / (fps || 10)));
       }
     } finally {
       playing = false;
+      replayProgress.hidden = true;
+      replayStatus.textContent = '';
     }
     await loadPicture();
   }
 
+  let replaying = false;
   async function replay() {
+    if (session.steps === 0) {
+      replayStatus.textContent = 'No action yet: step first.';
+      return;
+    }
+    replaying = true;
     replayButton.disabled = true;
+    replayProgress.hidden = false;
+    replayProgress.removeAttribute('value');  // indeterminate while the server draws
+    replayStatus.textContent = 'Drawing the replay…';
     try {
       const r = await api.get(`/api/v1/sessions/${id}/replay?width=${PICTURE.width}&height=${PICTURE.height}&camera=${camera.value}`);
+      if (!r.frames.length) {
+        replayProgress.hidden = true;
+        replayStatus.textContent = 'The last action moved nothing: there is nothing to replay.';
+        return;
+      }
       await play(r.frames, r.fps);
     } catch (err) {
+      replayProgress.hidden = true;
+      replayStatus.textContent = '';
       setMessage(err);
     } finally {
-      replayButton.disabled = false;
+      replaying = false;
+      replayButton.disabled = session.steps === 0;
     }
   }
 
   function makeCharts() {
     clear(chartBox);
-    const box = (title) => {
-      const el = h('div', { class: 'chart', role: 'img', 'aria-label': title });
+    const box = (label) => {
+      const el = h('div', { class: 'chart', role: 'group', 'aria-label': label });
       chartBox.append(el);
       return el;
     };
-    charts.score = lineChart(box('Score per step'), { title: 'Score', yLabel: 'score', series: [{ label: 'score', color: PALETTE[3] }] });
-    charts.time = lineChart(box('Learning time per step'), { title: 'Learning time', yLabel: 'ms', series: [{ label: 'learning ms', color: PALETTE[4] }] });
-    charts.experiences = lineChart(box('Experiences seen and stored'), {
-      title: 'Experiences', yLabel: 'count',
+    const sync = `session-${id}`;
+    charts.score = stepChart(box('Score per step'), { title: 'Score', yLabel: 'score', sync, name: `${id}-score`,
+      series: [{ label: 'score', color: PALETTE[3] }] });
+    charts.time = stepChart(box('Learning time per step'), { title: 'Learning time', yLabel: 'ms', log: true, sync, name: `${id}-learning-time`,
+      series: [{ label: 'learning ms', color: PALETTE[4] }] });
+    charts.experiences = stepChart(box('Experiences seen and stored'), { title: 'Experiences', yLabel: 'count', log: true, sync, name: `${id}-experiences`,
       series: [{ label: 'seen', color: PALETTE[1] }, { label: 'stored', color: PALETTE[2] }] });
-    charts.rules = lineChart(box('Number of rules'), { title: 'Rules', yLabel: 'rules', series: [{ label: 'rules', color: PALETTE[0] }] });
+    charts.rules = stepChart(box('Number of rules'), { title: 'Rules', yLabel: 'rules', sync, name: `${id}-rules`,
+      series: [{ label: 'rules', color: PALETTE[0] }] });
   }
 
-  function drawCharts() {
-    const steps = history.map((r) => r.step);
-    charts.score.setData([steps, history.map((r) => r.score)]);
-    charts.time.setData([steps, history.map((r) => r.learn_ms)]);
-    charts.experiences.setData([steps, history.map((r) => r.experiences_seen), history.map((r) => r.experiences_stored)]);
-    charts.rules.setData([steps, history.map((r) => r.rules)]);
+  function setColumns(c) {
+    charts.score.setData([c.step, c.score]);
+    charts.time.setData([c.step, c.learn_ms]);
+    charts.experiences.setData([c.step, c.experiences_seen, c.experiences_stored]);
+    charts.rules.setData([c.step, c.rules]);
+    lastStep = c.step.length ? c.step[c.step.length - 1] : 0;
+  }
+
+  function appendRecord(r) {
+    if (r.step <= lastStep) return;
+    lastStep = r.step;
+    charts.score.append(r.step, r.score);
+    charts.time.append(r.step, r.learn_ms);
+    charts.experiences.append(r.step, r.experiences_seen, r.experiences_stored);
+    charts.rules.append(r.step, r.rules);
+  }
+
+  async function recentRecords() {
+    const since = Math.max(0, session.steps - RECENT_RECORDS);
+    return (await api.get(`/api/v1/sessions/${id}/history?since=${since}`)).history;
   }
 
   async function loadHistory() {
-    history = (await api.get(`/api/v1/sessions/${id}/history`)).history;
-    drawCharts();
-    await planning.load(session, history);
+    const [{ columns }, recent] = await Promise.all([
+      api.get(`/api/v1/sessions/${id}/history?format=columns&fields=${CHART_FIELDS}`), recentRecords()]);
+    setColumns(columns);
+    await planning.load(session, recent);
   }
 
-  // After a job: only the steps after the last one the charts have (a long history is large).
+  // After a job: only the steps after the last one the charts have.
   async function loadNewHistory() {
-    const last = history.length ? history[history.length - 1].step : 0;
-    const news = (await api.get(`/api/v1/sessions/${id}/history?since=${last}`)).history;
-    if (!news.length) return;
-    // Step events may have arrived meanwhile: merge by step number.
-    const byStep = new Map(history.map((r) => [r.step, r]));
-    for (const r of news) byStep.set(r.step, r);
-    history = [...byStep.values()].sort((a, b) => a.step - b.step);
-    drawCharts();
-    await planning.load(session, history);
+    const { columns: c } = await api.get(`/api/v1/sessions/${id}/history?format=columns&fields=${CHART_FIELDS}&since=${lastStep}`);
+    for (let i = 0; i < c.step.length; ++i) {
+      appendRecord({ step: c.step[i], score: c.score[i], learn_ms: c.learn_ms[i], experiences_seen: c.experiences_seen[i],
+        experiences_stored: c.experiences_stored[i], rules: c.rules[i] });
+    }
   }
 
   async function reloadAll() {
@@ -206,33 +339,38 @@ export function renderSession(view, id) {
       await Promise.all([loadRules(), loadState(), loadHistory(), loadActions(), loadPicture()]);
       setMessage(null);
     } catch (err) {
+      if (err instanceof ApiError && err.status === 404) { notFound(view, id); return; }
       setMessage(err);
     }
   }
 
   // Each step event: extend the charts and refresh what the step changed. Refreshes are
   // coalesced, so a fast run does not queue up requests.
-  let refreshQueued = false;
+  let refreshQueued = false, refreshing = false;
   function onStep(record) {
-    if (!history.length || record.step > history[history.length - 1].step) {
-      history.push(record);
-      drawCharts();
-    }
+    appendRecord(record);
     planning.step(record).catch(setMessage);
     if (session && record.step > session.steps) {
+      if (session.steps_left !== undefined) session.steps_left = Math.max(0, session.steps_left - (record.step - session.steps));
       session.steps = record.step;
       showMeta();
+      if (job) showJob(record.step - job.start);
     }
     if (refreshQueued) return;
     refreshQueued = true;
-    requestAnimationFrame(async () => {
+    const refresh = async () => {
+      if (refreshing) { setTimeout(refresh, 50); return; }
       refreshQueued = false;
+      refreshing = true;
       try {
         await Promise.all([loadRules(), loadState(), loadActions(), loadPicture()]);
       } catch (err) {
         setMessage(err);
+      } finally {
+        refreshing = false;
       }
-    });
+    };
+    requestAnimationFrame(refresh);
   }
 
   async function step(body) {
@@ -245,14 +383,73 @@ export function renderSession(view, id) {
     }
   }
 
+  // A step job: its progress from the step events (and its status, polled, for its end).
+  function showJob(done) {
+    jobProgress.max = job.steps;
+    jobProgress.value = Math.min(job.steps, done);
+    jobText.textContent = `${Math.min(job.steps, done)} of ${job.steps} steps`;
+  }
+  function startJob(j) {
+    job = { id: j.id, steps: j.steps, start: session.steps };
+    jobRow.hidden = false;
+    cancelButton.disabled = false;
+    showJob(0);
+    pollJob();
+  }
+  async function pollJob() {
+    if (!job || isClosed()) return;
+    try {
+      const { job: j } = await api.get(`/api/v1/jobs/${job.id}`);
+      showJob(j.done);
+      if (j.state === 'queued' || j.state === 'running') {
+        jobTimer = setTimeout(pollJob, 500);
+        return;
+      }
+      jobText.textContent = j.state === 'cancelled' ? `cancelled after ${j.done} of ${j.steps} steps`
+        : j.state === 'failed' ? `failed after ${j.done} steps: ${j.error}` : `done: ${j.done} steps`;
+      cancelButton.disabled = true;
+      job = null;
+      await loadNewHistory();
+    } catch (err) {
+      setMessage(err);
+      jobTimer = setTimeout(pollJob, 1000);
+    }
+  }
+  cancelButton.addEventListener('click', async () => {
+    if (!job) return;
+    cancelButton.disabled = true;
+    try {
+      await api.del(`/api/v1/jobs/${job.id}`);
+    } catch (err) {
+      setMessage(err);
+    }
+  });
+
   doButton.addEventListener('click', () => step({ action: actionSelect.value }).catch(() => {}));
-  runNButton.addEventListener('click', () => step({ count: Number(countInput.value) }).catch(() => {}));
+  runNButton.addEventListener('click', async () => {
+    const n = Number(countInput.value);
+    if (!countInput.value || !Number.isInteger(n) || n < 1) {
+      setMessage(new Error(`${countInput.getAttribute('aria-label')}: give a whole number from 1 to ${countInput.max}`));
+      return;
+    }
+    const r = await step({ count: n }).catch(() => null);
+    if (r?.job) startJob(r.job);
+  });
   speed.addEventListener('input', () => { speedText.textContent = `${speed.value} / s`; });
   camera.addEventListener('change', loadPicture);
   replayButton.addEventListener('click', replay);
+  deleteButton.addEventListener('click', async () => {
+    if (!window.confirm(`Delete session ${session.name || id} and everything it learned?`)) return;
+    try {
+      await api.del(`/api/v1/sessions/${id}`);
+      location.hash = '#/';
+    } catch (err) {
+      setMessage(err);
+    }
+  });
 
   async function runLoop() {
-    while (running && view.isConnected) {
+    while (running && !isClosed()) {
       const t0 = performance.now();
       try {
         await step({});
@@ -291,6 +488,7 @@ export function renderSession(view, id) {
     download(`${id}-history.csv`, await api.text(`/api/v1/sessions/${id}/history?format=csv`), 'text/csv');
   }
 
+  showSession();
   makeCharts();
   // Every (re)connection reloads everything: the server may have restarted in between.
   const unsubscribe = subscribe(`/api/v1/sessions/${id}/events`, {
@@ -300,6 +498,8 @@ export function renderSession(view, id) {
   }, reloadAll);
   return () => {
     running = false;
+    if (jobTimer) clearTimeout(jobTimer);
     unsubscribe();
+    for (const c of Object.values(charts)) c.destroy();
   };
 }
