@@ -16,8 +16,24 @@ Json LabelsJson(const std::vector<PictureLabel>& labels) {
   return list;
 }
 
+// The session's config as its summary shows it: an upload (a data session's files) by its size,
+// not its text, so that reading a session, or the list, does not cost the upload again.
+Json SummaryConfig(const SessionRequest& r) {
+  Json config = ToJson(r);
+  Json& world = config["world"];
+  if (world.value("kind", "") == "data") {
+    for (const char* f : {"symbols", "experiences"}) {
+      if (!world.contains(f)) continue;
+      const Json& v = world[f];
+      world[std::string(f) + "_bytes"] = v.is_string() ? v.get_ref<const std::string&>().size() : v.dump().size();
+      world.erase(f);
+    }
+  }
+  return config;
+}
+
 Json SessionJson(const SessionSummary& s) {
-  Json j = {{"id", s.id},       {"created", s.created}, {"config", s.request ? ToJson(*s.request) : Json()},
+  Json j = {{"id", s.id},       {"created", s.created}, {"config", s.request ? SummaryConfig(*s.request) : Json()},
             {"steps", s.steps}, {"busy", s.busy},       {"has_world", s.has_world}};
   if (s.request && !s.request->name.empty()) j["name"] = s.request->name;
   if (!s.damaged.empty()) j["damaged"] = s.damaged;

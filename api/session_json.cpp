@@ -391,7 +391,7 @@ void AppendInteger(std::string& out, long long x) {
   out.append(buf, r.ptr);
 }
 
-void AppendColumn(std::string& out, const std::vector<HistoryRecord>& records, const std::string& f) {
+void AppendColumn(std::string& out, std::span<const HistoryRecord> records, const std::string& f) {
   out += '[';
   bool first = true;
   for (const HistoryRecord& r : records) {
@@ -413,7 +413,7 @@ void AppendColumn(std::string& out, const std::vector<HistoryRecord>& records, c
 
 }  // namespace
 
-std::string HistoryColumnsBody(const std::vector<HistoryRecord>& records, const std::vector<std::string>& fields) {
+std::string HistoryColumnsBody(std::span<const HistoryRecord> records, const std::vector<std::string>& fields) {
   std::string out = "{\"count\":";
   AppendInteger(out, static_cast<long long>(records.size()));
   out += ",\"columns\":{";

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -143,7 +144,7 @@ inline constexpr const char* kHistoryColumns[] = {"step", "learn_ms", "step_ms",
 // "fields") naming the first unknown or repeated one.
 Result<std::vector<std::string>> HistoryColumnFields(std::string_view list);
 // REQUIRES: `fields` from HistoryColumnFields.
-std::string HistoryColumnsBody(const std::vector<HistoryRecord>& records, const std::vector<std::string>& fields);
+std::string HistoryColumnsBody(std::span<const HistoryRecord> records, const std::vector<std::string>& fields);
 
 // The stored forms of a session (server/store.h): its normalised creation request, each
 // step's experience and the random agent's generator state after it, and learner snapshots.

@@ -256,6 +256,12 @@ std::vector<HistoryRecord> Session::History(int64_t since) const {
   return {history_.begin() + static_cast<std::ptrdiff_t>(from), history_.end()};
 }
 
+std::string Session::HistoryColumns(int64_t since, const std::vector<std::string>& fields) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  const size_t from = static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(history_.size())));
+  return api::HistoryColumnsBody(std::span<const HistoryRecord>(history_).subspan(from), fields);
+}
+
 std::optional<HistoryRecord> Session::LastStep() const {
   std::lock_guard<std::mutex> lock(mu_);
   if (history_.empty()) return std::nullopt;

@@ -83,6 +83,9 @@ class Session {
   // The same as the body of GET .../history (api::HistoryText); each record is serialised
   // once, when its step is published, so reading a long history under load costs a copy.
   std::string HistoryBody(int64_t since = 0) const;
+  // The body of GET .../history?format=columns (api::HistoryColumnsBody) for the steps after
+  // `since`: written under the lock from the published records, without copying them.
+  std::string HistoryColumns(int64_t since, const std::vector<std::string>& fields) const;
   std::optional<HistoryRecord> LastStep() const;  // none before the first step
   size_t NumExperiences() const;
   std::vector<Experience> Experiences(size_t offset, size_t limit) const;

@@ -173,7 +173,7 @@ void GetHistory(Services& s, const httplib::Request& req, httplib::Response& res
     // Charts of long sessions: a few numbers per step, not each record's JSON.
     auto fields = api::HistoryColumnFields(Param(req, "fields", ""));
     if (!fields.ok()) return SendError(res, fields.error());
-    return SendJson(res, 200, api::HistoryColumnsBody(session->History(since.value()), fields.value()));
+    return SendJson(res, 200, session->HistoryColumns(since.value(), fields.value()));
   }
   if (format.value() == "csv") return res.set_content(HistoryCsv(session->History(since.value())), "text/csv");
   SendJson(res, 200, session->HistoryBody(since.value()));

@@ -1,7 +1,8 @@
 // The dashboard's router: #/ sessions, #/sessions/<id>, #/experiments, #/experiments/<id>.
 import { renderExperiment, renderExperiments } from './experiments.js';
 import { renderSession } from './session.js';
-import { renderSessions } from './sessions.js';
+import { renderSessions, renderCompare } from './sessions.js';
+import { setTitle } from './dom.js';
 
 const view = document.getElementById('view');
 let leave = null;
@@ -16,9 +17,26 @@ async function route() {
   }
   try {
     if ((m = hash.match(/^#\/sessions\/([\w-]+)$/))) leave = renderSession(view, m[1]);
-    else if ((m = hash.match(/^#\/experiments\/([\w-]+)$/))) leave = renderExperiment(view, m[1]);
-    else if (hash.startsWith('#/experiments')) await renderExperiments(view);
-    else await renderSessions(view);
+    else if ((m = hash.match(/^#\/compare\?ids=([\w,-]+)$/))) leave = renderCompare(view, m[1].split(',').filter(Boolean));
+    else if ((m = hash.match(/^#\/experiments\/([\w-]+)$/))) {
+      setTitle(`Experiment ${m[1]}`);
+      leave = renderExperiment(view, m[1]);
+    } else if (hash.startsWith('#/experiments')) {
+      setTitle('Experiments');
+      await renderExperiments(view);
+    } else if (hash === '#/' || hash === '#' || hash === '#/sessions') {
+      leave = await renderSessions(view);
+    } else {
+      setTitle('Page not found');
+      view.textContent = '';
+      const p = document.createElement('p');
+      p.textContent = `There is no page “${hash}”. `;
+      const a = document.createElement('a');
+      a.href = '#/';
+      a.textContent = 'All sessions';
+      p.append(a);
+      view.append(p);
+    }
   } catch (err) {
     view.textContent = '';
     const p = document.createElement('p');

@@ -232,6 +232,9 @@ export function stepChart(container, { title, series, yLabel, xLabel = 'step', h
     });
     internal = false;
     resetZoom.hidden = !zoom;
+    // What is drawn, for tests and for the curious: all points held, and how many are drawn.
+    container.dataset.points = String(cols[0].length);
+    container.dataset.drawn = String(plot.data[0].length);
   }
 
   function schedule() {

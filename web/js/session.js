@@ -333,9 +333,13 @@ function sessionView(view, id, first, isClosed) {
     }
   }
 
-  async function reloadAll() {
+  // The first load has the session already (the route read it to tell a missing one), and
+  // starts at once, not when the event stream opens: every later opening reloads.
+  let opened = false;
+  async function reloadAll(first = false) {
+    if (!first && !opened) { opened = true; return; }
     try {
-      await loadSession();
+      if (!first) await loadSession();
       await Promise.all([loadRules(), loadState(), loadHistory(), loadActions(), loadPicture()]);
       setMessage(null);
     } catch (err) {
@@ -495,7 +499,8 @@ function sessionView(view, id, first, isClosed) {
     step: onStep,
     job: () => loadNewHistory().catch(setMessage),
     deleted: () => { location.hash = '#/'; },
-  }, reloadAll);
+  }, () => reloadAll());
+  reloadAll(true);
   return () => {
     running = false;
     if (jobTimer) clearTimeout(jobTimer);

@@ -1,7 +1,8 @@
 // The sessions list and the form that creates a session. Validation messages from the API
 // appear next to the field they name.
 import { api, ApiError } from './api.js';
-import { h, clear, fmt } from './dom.js';
+import { h, clear, fmt, setTitle } from './dom.js';
+import { stepChart, PALETTE } from './charts.js';
 
 const SCENARIOS = ['thesis', 'tower', 'balls'];
 const RULES_WORLDS = ['slippery'];
@@ -100,6 +101,15 @@ function createForm(onCreated) {
       },
       seed: Number(seed.value),
     };
+    // An empty or fractional seed is not silently 0: say what a seed must be.
+    if (seed.value.trim() === '' || !Number.isInteger(Number(seed.value)) || Number(seed.value) < 0) {
+      const target = form.querySelector('[data-error-for="seed"]');
+      target.textContent = seed.value.trim() === '' ? 'seed: give a whole number ≥ 0 (the same seed gives the same run)'
+        : 'seed: must be a whole number ≥ 0';
+      seed.setAttribute('aria-invalid', 'true');
+      seed.focus();
+      return;
+    }
     if (name.value) body.name = name.value;
     if (policy.value === 'plan') {
       body.policy = { kind: 'plan', task: task.value, planner: planner.value, explore: Number(explore.value), random_steps: Number(randomSteps.value) };
@@ -132,19 +142,103 @@ function describe(config) {
   return `${world}${policy} · ${l.mode}${l.reduction !== 'none' ? ' + ' + l.reduction : ''} · seed ${config.seed}`;
 }
 
+function sessionRow(s, picked, onPick) {
+  const last = s.last_step;
+  const pick = h('input', { type: 'checkbox', class: 'compare-pick', 'aria-label': `Compare ${s.name || s.id}`, checked: picked.has(s.id) });
+  pick.addEventListener('change', () => onPick(s.id, pick.checked));
+  const left = s.steps_left !== undefined ? ` · ${s.steps_left} experiences left` : '';
+  return h('li', { 'data-session': s.id },
+    h('a', { href: `#/sessions/${s.id}` }, h('strong', {}, s.name || s.id)),
+    s.config ? h('span', { class: 'meta' }, describe(s.config)) : h('span', { class: 'error' }, `damaged: ${s.damaged}`),
+    h('span', { class: 'meta' }, `${s.steps} steps${last ? ` · score ${fmt(last.score)} · ${last.rules} rules` : ''}${left}${s.busy ? ' · stepping' : ''}`),
+    s.tags?.length ? h('span', { class: 'tags', 'aria-label': 'Tags' }, s.tags.map((t) => h('span', { class: 'tag' }, t))) : null,
+    s.notes ? h('span', { class: 'meta notes' }, s.notes.length > 120 ? `${s.notes.slice(0, 120)}…` : s.notes) : null,
+    pick);
+}
+
+// The list stays live: it is read again every few seconds while it is shown (a session another
+// tab creates or steps appears without a reload).
+const LIST_REFRESH_MS = 3000;
+
 export async function renderSessions(view) {
   clear(view);
+  setTitle('Sessions');
+  const picked = new Set();
   const list = h('ul', { class: 'session-list', 'aria-label': 'Sessions' });
-  const section = h('section', { class: 'sessions' }, h('h1', {}, 'Sessions'), list);
+  const compareButton = h('button', { type: 'button', disabled: true }, 'Compare selected');
+  const compareHint = h('small', { class: 'hint' }, 'Tick two or more sessions to draw them on shared charts.');
+  compareButton.addEventListener('click', () => { location.hash = `#/compare?ids=${[...picked].join(',')}`; });
+  const onPick = (id, on) => {
+    if (on) picked.add(id); else picked.delete(id);
+    compareButton.disabled = picked.size < 2;
+  };
+  const section = h('section', { class: 'sessions' }, h('h1', {}, 'Sessions'),
+    h('div', { class: 'compare-bar' }, compareButton, compareHint), list);
   view.append(h('div', { class: 'two-column' }, section,
     createForm((s) => { location.hash = `#/sessions/${s.id}`; })));
-  const { sessions } = await api.get('/api/v1/sessions');
-  if (!sessions.length) list.append(h('li', { class: 'empty' }, 'No sessions yet: create one.'));
-  for (const s of sessions.reverse()) {
-    const last = s.last_step;
-    list.append(h('li', {},
-      h('a', { href: `#/sessions/${s.id}` }, h('strong', {}, s.name || s.id)),
-      h('span', { class: 'meta' }, describe(s.config)),
-      h('span', { class: 'meta' }, `${s.steps} steps${last ? ` · score ${fmt(last.score)} · ${last.rules} rules` : ''}`)));
+  let timer = null, stopped = false, shown = '';
+  async function refresh() {
+    const { sessions } = await api.get('/api/v1/sessions');
+    if (stopped) return;
+    // Redrawn only when something changed, so a tick does not steal the focus of a checkbox.
+    const key = JSON.stringify(sessions.map((s) => [s.id, s.steps, s.busy, s.name, s.tags, s.notes, s.steps_left]));
+    if (key === shown) return;
+    shown = key;
+    for (const id of [...picked]) if (!sessions.some((s) => s.id === id)) onPick(id, false);
+    clear(list);
+    if (!sessions.length) list.append(h('li', { class: 'empty' }, 'No sessions yet: create one.'));
+    for (const s of sessions.slice().reverse()) list.append(sessionRow(s, picked, onPick));
   }
+  const tick = () => {
+    timer = setTimeout(async () => {
+      if (!document.hidden) await refresh().catch(() => {});
+      if (!stopped) tick();
+    }, LIST_REFRESH_MS);
+  };
+  await refresh();
+  tick();
+  return () => {
+    stopped = true;
+    clearTimeout(timer);
+  };
+}
+
+// #/compare?ids=s1,s2: the sessions' curves on shared charts (one colour per session), from
+// their histories as columns.
+const COMPARE_FIELDS = 'step,score,rules,experiences_stored,learn_ms';
+
+export function renderCompare(view, ids) {
+  clear(view);
+  setTitle(`Compare ${ids.join(', ')}`);
+  const message = h('p', { class: 'error', role: 'alert' });
+  const legend = h('ul', { class: 'compare-legend' });
+  const box = h('section', { class: 'charts', 'aria-label': 'Charts' });
+  view.append(h('section', { class: 'compare' }, h('h1', {}, 'Compare sessions'), legend, message, box));
+  const charts = [];
+  (async () => {
+    try {
+      const sessions = await Promise.all(ids.map((id) => api.get(`/api/v1/sessions/${id}`)));
+      const columns = await Promise.all(ids.map((id) => api.get(`/api/v1/sessions/${id}/history?format=columns&fields=${COMPARE_FIELDS}`)));
+      const series = sessions.map((s, i) => ({ label: s.name || s.id, color: PALETTE[i % PALETTE.length] }));
+      legend.append(...sessions.map((s, i) => h('li', {}, h('span', { style: `color:${series[i].color}` }, '■ '),
+        h('a', { href: `#/sessions/${s.id}` }, s.name || s.id), h('span', { class: 'meta' }, ` ${describe(s.config)} · ${s.steps} steps`))));
+      // One x column for all: the union of their steps; a session without a step there is null.
+      const steps = [...new Set(columns.flatMap((c) => c.columns.step))].sort((a, b) => a - b);
+      const aligned = (field) => columns.map((c) => {
+        const at = new Map(c.columns.step.map((x, k) => [x, c.columns[field][k]]));
+        return steps.map((x) => (at.has(x) ? at.get(x) : null));
+      });
+      for (const [field, title, yLabel, log] of [['score', 'Score', 'score', false], ['rules', 'Rules', 'rules', false],
+        ['experiences_stored', 'Experiences stored', 'count', true], ['learn_ms', 'Learning time', 'ms', true]]) {
+        const el = h('div', { class: 'chart', role: 'group', 'aria-label': title });
+        box.append(el);
+        const c = stepChart(el, { title, yLabel, series, log, sync: 'compare', name: `compare-${field}` });
+        c.setData([steps, ...aligned(field)]);
+        charts.push(c);
+      }
+    } catch (err) {
+      message.textContent = err.message || String(err);
+    }
+  })();
+  return () => charts.forEach((c) => c.destroy());
 }
