@@ -1,8 +1,12 @@
 #include "api/server_json.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 
 #include "api/base64.h"
+#include "api/json_check.h"
 
 namespace rulelab::api {
 
@@ -40,6 +44,8 @@ Json SessionJson(const SessionSummary& s) {
   if (s.steps_left) j["steps_left"] = *s.steps_left;
   if (s.failed) j["failed"] = true;
   if (s.last_step) j["last_step"] = ToJson(*s.last_step);
+  j["tags"] = s.notes.tags;
+  j["notes"] = s.notes.notes;
   return j;
 }
 
@@ -55,6 +61,66 @@ std::string ErrorBody(const Error& e) { return ErrorJson(e).dump(); }
 
 std::string ErrorBody(const std::string& code, const std::string& message, const std::string& field) {
   return ErrorJson(code, message, field).dump();
+}
+
+Result<SessionNotes> SessionNotesFromBody(std::string_view body, const SessionNotes& current) {
+  RULELAB_ASSIGN_OR_RETURN(Json j, check::ParseText(body));
+  if (!j.is_object()) return Error::InvalidArgument("expected a JSON object with \"tags\" and/or \"notes\"", "");
+  if (j.empty()) return Error::InvalidArgument("nothing to change: give \"tags\" and/or \"notes\"", "");
+  SessionNotes out = current;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "notes") {
+      if (!value.is_string()) return Error::InvalidArgument("notes: expected a string", "notes");
+      const std::string& n = value.get_ref<const std::string&>();
+      if (n.size() > SessionNotes::kMaxNotesBytes) {
+        return Error::InvalidArgument("notes: at most " + std::to_string(SessionNotes::kMaxNotesBytes) + " bytes",
+                                      "notes");
+      }
+      out.notes = n;
+    } else if (key == "tags") {
+      if (!value.is_array()) return Error::InvalidArgument("tags: expected an array of strings", "tags");
+      if (value.size() > SessionNotes::kMaxTags) {
+        return Error::InvalidArgument("tags: at most " + std::to_string(SessionNotes::kMaxTags) + " tags", "tags");
+      }
+      std::vector<std::string> tags;
+      for (size_t i = 0; i < value.size(); ++i) {
+        const std::string field = "tags[" + std::to_string(i) + "]";
+        if (!value[i].is_string()) return Error::InvalidArgument(field + ": expected a string", field);
+        const std::string& t = value[i].get_ref<const std::string&>();
+        const bool ok = !t.empty() && t.size() <= SessionNotes::kMaxTagBytes &&
+                        std::all_of(t.begin(), t.end(), [](char c) {
+                          return std::isalnum(static_cast<unsigned char>(c)) || std::strchr(" _.:+-", c) != nullptr;
+                        });
+        if (!ok) {
+          return Error::InvalidArgument(field + ": 1 to " + std::to_string(SessionNotes::kMaxTagBytes) +
+                                            " letters, digits, spaces or _.:+-",
+                                        field);
+        }
+        if (std::find(tags.begin(), tags.end(), t) != tags.end()) {
+          return Error::InvalidArgument(field + ": '" + t + "' is given twice", field);
+        }
+        tags.push_back(t);
+      }
+      out.tags = std::move(tags);
+    } else {
+      return Error::InvalidArgument("unknown field '" + key.substr(0, 64) + "' (a session takes tags and notes)",
+                                    key.substr(0, 64));
+    }
+  }
+  return out;
+}
+
+std::string TagsText(const std::vector<std::string>& tags) { return Json(tags).dump(); }
+
+Result<std::vector<std::string>> TagsFromText(std::string_view text) {
+  const Json j = check::ParseStored(text);
+  if (!j.is_array()) return Error::Internal("stored tags are malformed");
+  std::vector<std::string> tags;
+  for (const Json& t : j) {
+    if (!t.is_string()) return Error::Internal("stored tags are malformed");
+    tags.push_back(t.get<std::string>());
+  }
+  return tags;
 }
 
 std::string SessionBody(const SessionSummary& s) { return SessionJson(s).dump(); }

@@ -22,6 +22,20 @@ std::string ErrorBody(const std::string& code, const std::string& message, const
 
 // ---- sessions --------------------------------------------------------------------------------
 
+// What a researcher writes on a session (PATCH /api/v1/sessions/{id}).
+struct SessionNotes {
+  std::vector<std::string> tags;  // at most kMaxTags, each 1 to kMaxTagBytes of [A-Za-z0-9 _.:+-], no repeats
+  std::string notes;              // at most kMaxNotesBytes
+  static constexpr size_t kMaxTags = 16, kMaxTagBytes = 32, kMaxNotesBytes = 4000;
+};
+// The body of a PATCH: an object with "tags" (array of strings) and/or "notes" (string), nothing
+// else; what it leaves out stays as in `current`. InvalidArgument naming the field ("tags",
+// "tags[2]", "notes") when it breaks SessionNotes' limits.
+Result<SessionNotes> SessionNotesFromBody(std::string_view body, const SessionNotes& current);
+// The stored forms: tags as a JSON array; back (kInternal when malformed).
+std::string TagsText(const std::vector<std::string>& tags);
+Result<std::vector<std::string>> TagsFromText(std::string_view text);
+
 struct SessionSummary {
   std::string id;
   double created = 0;
@@ -34,6 +48,7 @@ struct SessionSummary {
   std::optional<HistoryRecord> last_step;
   // A stored session that could not be restored: why (request is then null, config is null).
   std::string damaged;
+  SessionNotes notes;  // the researcher's tags and notes (PATCH)
 };
 // {"id","created","config","steps","busy","has_world"[,"name"][,"steps_left"][,"failed"][,"last_step"]
 //  [,"damaged"]}; a damaged session's config is null.

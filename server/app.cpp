@@ -159,6 +159,7 @@ void App::RegisterRoutes() {
     if (method == "GET") http_->Get(regex, handler);
     if (method == "POST") http_->Post(regex, handler);
     if (method == "DELETE") http_->Delete(regex, handler);
+    if (method == "PATCH") http_->Patch(regex, handler);
   }
 }
 

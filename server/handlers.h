@@ -50,6 +50,7 @@ void PostSteps(Services&, const httplib::Request&, httplib::Response&);
 void GetState(Services&, const httplib::Request&, httplib::Response&);
 void GetRules(Services&, const httplib::Request&, httplib::Response&);
 void GetHistory(Services&, const httplib::Request&, httplib::Response&);
+void PatchSession(Services&, const httplib::Request&, httplib::Response&);
 void GetExperiences(Services&, const httplib::Request&, httplib::Response&);
 void GetActions(Services&, const httplib::Request&, httplib::Response&);
 void SessionEvents(Services&, const httplib::Request&, httplib::Response&);

@@ -11,6 +11,7 @@ const std::vector<Route>& RouteTable() {
       {"POST", "/api/v1/sessions", CreateSession},
       {"GET", "/api/v1/sessions/{id}", GetSession},
       {"DELETE", "/api/v1/sessions/{id}", DeleteSession},
+      {"PATCH", "/api/v1/sessions/{id}", PatchSession},
       {"POST", "/api/v1/sessions/{id}/steps", PostSteps},
       {"GET", "/api/v1/sessions/{id}/state", GetState},
       {"GET", "/api/v1/sessions/{id}/rules", GetRules},

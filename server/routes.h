@@ -18,7 +18,7 @@ enum class RouteKind {
 };
 
 struct Route {
-  const char* method;  // "GET", "POST", "DELETE"
+  const char* method;  // "GET", "POST", "DELETE", "PATCH"
   const char* path;    // the contract's template, e.g. "/api/v1/sessions/{id}"
   Handler handler;
   RouteKind kind = RouteKind::kApi;

@@ -66,7 +66,22 @@ void GetSession(Services& s, const httplib::Request& req, httplib::Response& res
       if (summary.id == req.matches[1]) return SendJson(res, 200, api::SessionBody(summary));
     }
   }
-  if (auto session = SessionOr404(s, req, res)) SendJson(res, 200, api::SessionBody(Summary(*session)));
+  if (auto session = SessionOr404(s, req, res)) {
+    api::SessionSummary summary = Summary(*session);
+    summary.notes = s.sessions.Notes(session->id());
+    SendJson(res, 200, api::SessionBody(summary));
+  }
+}
+
+void PatchSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto notes = api::SessionNotesFromBody(req.body, s.sessions.Notes(session->id()));
+  if (!notes.ok()) return SendError(res, notes.error());
+  if (Status st = s.sessions.SetNotes(session->id(), notes.value()); !st.ok()) return SendError(res, st.error());
+  api::SessionSummary summary = Summary(*session);
+  summary.notes = notes.value();
+  SendJson(res, 200, api::SessionBody(summary));
 }
 
 void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& res) {

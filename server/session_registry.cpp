@@ -32,6 +32,16 @@ Result<std::unique_ptr<Session>> SessionRegistry::Rebuild(const StoredSession& s
 
 Status SessionRegistry::RestoreAll(std::vector<std::string>& problems) {
   RULELAB_ASSIGN_OR_RETURN(auto stored, store_.Sessions());
+  RULELAB_ASSIGN_OR_RETURN(auto notes, store_.SessionNotes());
+  for (auto& [id, n] : notes) {
+    auto tags = api::TagsFromText(n.first);
+    if (!tags.ok()) {
+      problems.push_back(id + ": its tags: " + tags.error().message());
+      continue;
+    }
+    std::lock_guard<std::mutex> lock(mu_);
+    notes_[id] = {std::move(tags).value(), n.second};
+  }
   for (const StoredSession& ss : stored) {
     auto session = Rebuild(ss);
     if (!session.ok()) {
@@ -115,7 +125,10 @@ std::vector<api::SessionSummary> SessionRegistry::Summaries(std::vector<std::sha
     }
   }
   std::vector<api::SessionSummary> out;
-  for (auto& [id, s] : all) out.push_back(std::move(s));
+  for (auto& [id, s] : all) {
+    s.notes = Notes(id);
+    out.push_back(std::move(s));
+  }
   return out;
 }
 
@@ -130,6 +143,19 @@ Status SessionRegistry::DeleteDamaged(const std::string& id) {
   RULELAB_RETURN_IF_ERROR(store_.DeleteSession(id));
   std::lock_guard<std::mutex> lock(mu_);
   damaged_.erase(id);
+  return Status::Ok();
+}
+
+api::SessionNotes SessionRegistry::Notes(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = notes_.find(id);
+  return it == notes_.end() ? api::SessionNotes{} : it->second;
+}
+
+Status SessionRegistry::SetNotes(const std::string& id, const api::SessionNotes& notes) {
+  RULELAB_RETURN_IF_ERROR(store_.SetSessionNotes(id, api::TagsText(notes.tags), notes.notes));
+  std::lock_guard<std::mutex> lock(mu_);
+  notes_[id] = notes;
   return Status::Ok();
 }
 

@@ -60,6 +60,10 @@ class SessionRegistry {
   // Deletes a damaged session from the store and from here.
   Status DeleteDamaged(const std::string& id);
   size_t size() const;  // damaged sessions included
+  // A session's tags and notes (empty for none), and their replacement (stored first; on an
+  // error nothing changed). Loaded from the store by RestoreAll.
+  api::SessionNotes Notes(const std::string& id) const;
+  Status SetNotes(const std::string& id, const api::SessionNotes& notes);
 
  private:
   SessionEnvironment Environment() const;
@@ -72,6 +76,7 @@ class SessionRegistry {
   mutable std::mutex mu_;  // guards the one below
   std::map<std::string, std::shared_ptr<Session>, IdOrder> sessions_;
   std::map<std::string, std::pair<double, std::string>, IdOrder> damaged_;  // created, why
+  std::map<std::string, api::SessionNotes, IdOrder> notes_;
 };
 
 // What GET /api/v1/sessions/{id} shows of a session. REQUIRES: `s` outlives the summary (it

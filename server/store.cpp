@@ -63,6 +63,8 @@ constexpr const char* kSchema = R"sql(
     id TEXT PRIMARY KEY, session TEXT NOT NULL, steps INTEGER NOT NULL, start_step INTEGER NOT NULL,
     state TEXT NOT NULL, done INTEGER NOT NULL, error TEXT NOT NULL);
   CREATE TABLE IF NOT EXISTS counters (kind TEXT PRIMARY KEY, next INTEGER NOT NULL);
+  CREATE TABLE IF NOT EXISTS session_notes (
+    session TEXT PRIMARY KEY REFERENCES sessions(id), tags TEXT NOT NULL, notes TEXT NOT NULL);
   -- Databases written before the counters existed: continue after the highest id stored.
   INSERT OR IGNORE INTO counters SELECT 'session', COALESCE(MAX(CAST(SUBSTR(id, 2) AS INTEGER)), 0) + 1 FROM sessions;
   INSERT OR IGNORE INTO counters
@@ -155,6 +157,25 @@ Status Store::DeleteSession(const std::string& id) {
     }
     return true;
   });
+}
+
+Status Store::SetSessionNotes(const std::string& id, const std::string& tags, const std::string& notes) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Transaction("save session notes", [&] {
+    Statement st(db_, "INSERT OR REPLACE INTO session_notes (session, tags, notes) VALUES (?, ?, ?)");
+    return st.ok() && st.Bind(1, id).Bind(2, tags).Bind(3, notes).Step() == SQLITE_DONE;
+  });
+}
+
+Result<std::vector<std::pair<std::string, std::pair<std::string, std::string>>>> Store::SessionNotes() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement st(db_, "SELECT session, tags, notes FROM session_notes");
+  if (!st.ok()) return DbError(db_, "read session notes");
+  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> all;
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) all.push_back({st.Text(0), {st.Text(1), st.Text(2)}});
+  if (rc != SQLITE_DONE) return DbError(db_, "read session notes");
+  return all;
 }
 
 Result<std::vector<StoredSession>> Store::Sessions() {

@@ -84,6 +84,9 @@ class Store {
   Status CreateSession(const StoredSession& s, uint64_t n);
   Status DeleteSession(const std::string& id);
   Result<std::vector<StoredSession>> Sessions();
+  // A session's tags (JSON array) and notes, replaced; and all sessions' (id -> {tags, notes}).
+  Status SetSessionNotes(const std::string& id, const std::string& tags, const std::string& notes);
+  Result<std::vector<std::pair<std::string, std::pair<std::string, std::string>>>> SessionNotes();
 
   // Appends a step and, when `learner_snapshot` is set, the learner's state after it: in one
   // transaction.

@@ -86,6 +86,8 @@ test('it opens with its charts drawn in at most 2 s', async () => {
 
 test('live updates at 20 steps/s give no long task over 100 ms', async () => {
   await page.getByLabel('Steps per second').fill('20');
+  // The charts in view: drawn, not skipped as off-screen work might be.
+  await page.locator('.charts').scrollIntoViewIfNeeded();
   await page.evaluate(() => { window.__longTasks = []; });
   const before = Number(await page.locator('.charts .chart').first().getAttribute('data-points'));
   await page.getByRole('button', { name: 'Run', exact: true }).click();

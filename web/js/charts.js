@@ -83,21 +83,6 @@ function lowerBound(xs, x) {
   return lo;
 }
 
-// Exponential moving average with TensorBoard's debiasing (the first points are not pulled
-// towards zero); nulls stay null and do not enter the average.
-export function smooth(ys, weight) {
-  const out = new Array(ys.length);
-  let last = 0, norm = 0;
-  for (let i = 0; i < ys.length; ++i) {
-    const v = ys[i];
-    if (v == null || !Number.isFinite(v)) { out[i] = null; continue; }
-    last = last * weight + (1 - weight) * v;
-    norm = norm * weight + (1 - weight);
-    out[i] = last / norm;
-  }
-  return out;
-}
-
 // ---- step charts -------------------------------------------------------------------------------
 
 const SMOOTHING = [['0', 'no smoothing'], ['0.6', 'smooth 0.6'], ['0.9', 'smooth 0.9'], ['0.99', 'smooth 0.99']];
@@ -199,24 +184,62 @@ export function stepChart(container, { title, series, yLabel, xLabel = 'step', h
   }
 
   // What is drawn: the visible range, downsampled, smoothed lines with their raw ones faded.
+  // Smoothing is an exponential moving average with TensorBoard's debiasing (the first points
+  // are not pulled towards zero); nulls stay null and do not enter it.
+  // Live steps cost little: the downsampled prefix is kept and the new points are drawn as they
+  // are, until they are a few per cent of the whole, when the whole is downsampled again (each
+  // chart at its own moment, so that charts do not recompute in the same frame).
+  let smoothed = null;        // per series: the smoothed values so far (weight > 0)
+  let cache = null;           // {n, keep}: the indices kept of the first n points
+  const slack = 0.02 + 0.02 * Math.random();
+  function smoothedColumns() {
+    if (weight === 0) return cols.slice(1);
+    if (!smoothed || smoothed.weight !== weight || smoothed.n > cols[0].length) {
+      smoothed = { weight, n: 0, cols: cols.slice(1).map(() => []), last: cols.slice(1).map(() => [0, 0]) };
+    }
+    for (let s = 0; s < cols.length - 1; ++s) {
+      const src = cols[s + 1], out = smoothed.cols[s], st = smoothed.last[s];
+      for (let i = smoothed.n; i < src.length; ++i) {
+        const v = src[i];
+        if (v == null || !Number.isFinite(v)) { out.push(null); continue; }
+        st[0] = st[0] * weight + (1 - weight) * v;
+        st[1] = st[1] * weight + (1 - weight);
+        out.push(st[0] / st[1]);
+      }
+    }
+    smoothed.n = cols[0].length;
+    return smoothed.cols;
+  }
   function display() {
     const xs = cols[0];
-    let from = 0, to = xs.length;
-    if (zoom) {
-      from = Math.max(0, lowerBound(xs, zoom.min) - 1);
-      to = Math.min(xs.length, lowerBound(xs, zoom.max) + 1);
-    }
-    const ys = cols.slice(1).map((c) => {
-      let v = weight > 0 ? smooth(c, weight) : c;
-      if (logY) v = v.map((y) => (y > 0 ? y : null));
-      return v;
-    });
+    const ys = smoothedColumns();
     const width = Math.max(240, container.clientWidth || 240);
-    const keep = keptIndices([xs, ...ys], from, to, POINTS_PER_PIXEL * width);
-    const pick = (c) => keep.map((i) => c[i] ?? null);
-    const out = [pick(xs)];
+    const budget = POINTS_PER_PIXEL * width;
+    let keep;
+    if (zoom) {
+      const from = Math.max(0, lowerBound(xs, zoom.min) - 1);
+      const to = Math.min(xs.length, lowerBound(xs, zoom.max) + 1);
+      keep = keptIndices([xs, ...ys], from, to, budget);
+    } else if (cache && cache.weight === weight && cache.budget === budget && cache.n <= xs.length &&
+               xs.length - cache.n <= Math.max(200, slack * cache.n)) {
+      keep = cache.keep.slice();
+      for (let i = cache.n; i < xs.length; ++i) keep.push(i);
+    } else {
+      keep = keptIndices([xs, ...ys], 0, xs.length, budget);
+      cache = { n: xs.length, keep, weight, budget };
+      keep = keep.slice();
+    }
+    const pick = (c) => {
+      const out = new Array(keep.length);
+      for (let k = 0; k < keep.length; ++k) {
+        const v = c[keep[k]];
+        out[k] = v == null || (logY && !(v > 0)) ? null : v;
+      }
+      return out;
+    };
+    const out = [keep.map((i) => xs[i])];
     ys.forEach((v, s) => {
-      if (weight > 0) out.push(pick(logY ? cols[s + 1].map((y) => (y > 0 ? y : null)) : cols[s + 1]));
+      if (weight > 0) out.push(pick(cols[s + 1]));
       out.push(pick(v));
     });
     return out;
@@ -271,7 +294,9 @@ export function stepChart(container, { title, series, yLabel, xLabel = 'step', h
   rebuild();
   return {
     setData(data) {
-      cols = data.map((c) => Array.from(c));
+      cols = data.map((c) => (Array.isArray(c) ? c : Array.from(c)));  // kept, not copied: the chart owns them
+      cache = null;
+      smoothed = null;
       schedule();
     },
     append(x, ...ys) {
