@@ -116,6 +116,33 @@ paths:
         "401": {$ref: "#/components/responses/Unauthorized"}
         "404": {$ref: "#/components/responses/NotFound"}
         "409": {$ref: "#/components/responses/Conflict"}
+    patch:
+      summary: Set a session's tags and notes (what it leaves out stays).
+      description: |
+        Only `tags` and `notes`; any other member is 400 naming it. Tags: at most 16, each 1 to
+        32 letters, digits, spaces or `_.:+-`, no repeats (400 names `tags[i]`). Notes: at most
+        4000 bytes. Stored with the session: they survive a restart.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              minProperties: 1
+              properties:
+                tags: {type: array, maxItems: 16, items: {type: string, minLength: 1, maxLength: 32}}
+                notes: {type: string, maxLength: 4000}
+      responses:
+        "200":
+          description: The session, with its tags and notes.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Session"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "507": {$ref: "#/components/responses/StorageFull"}
   /api/v1/sessions/{id}/steps:
     parameters: [{$ref: "#/components/parameters/Id"}]
     post:
@@ -226,11 +253,23 @@ paths:
   /api/v1/sessions/{id}/history:
     parameters:
       - {$ref: "#/components/parameters/Id"}
-      - {name: format, in: query, schema: {type: string, enum: [json, csv], default: json}}
+      - name: format
+        in: query
+        description: >-
+          `columns`: a few numbers per step as arrays (`{"count":N,"columns":{"step":[...],...}}`),
+          what charts of long sessions read; a fraction of the records' JSON.
+        schema: {type: string, enum: [json, csv, columns], default: json}
       - name: since
         in: query
         description: Only the steps after this one (a polling client passes the last step it has).
         schema: {type: integer, minimum: 0, default: 0}
+      - name: fields
+        in: query
+        description: >-
+          With `format=columns`: comma-separated, of step, learn_ms, step_ms, score,
+          experiences_seen, experiences_stored, rules, outcome_probability, surprise (0/1),
+          reward; all when absent. An unknown or repeated one is 400 (field `fields`).
+        schema: {type: string, example: "step,score,rules"}
     get:
       summary: Per step, the score, learning time, experiences seen and stored, and rules.
       responses:
@@ -239,12 +278,21 @@ paths:
           content:
             application/json:
               schema:
-                type: object
-                required: [history]
-                properties:
-                  history:
-                    type: array
-                    items: {$ref: "#/components/schemas/HistoryRecord"}
+                oneOf:
+                  - type: object
+                    required: [history]
+                    properties:
+                      history:
+                        type: array
+                        items: {$ref: "#/components/schemas/HistoryRecord"}
+                  - type: object
+                    description: "`format=columns`: one array per field, a value per step (a score of -inf is null)."
+                    required: [count, columns]
+                    properties:
+                      count: {type: integer, minimum: 0}
+                      columns:
+                        type: object
+                        additionalProperties: {type: array, items: {type: number, nullable: true}}
             text/csv:
               schema: {type: string}
         "400": {$ref: "#/components/responses/BadRequest"}
@@ -761,7 +809,9 @@ components:
         config:
           type: object
           nullable: true
-          description: null only for a damaged session
+          description: >-
+            null only for a damaged session. A data session's uploaded files show as their
+            sizes (world.symbols_bytes, world.experiences_bytes), not their text.
           required: [world, learner, seed]
           properties:
             world: {$ref: "#/components/schemas/WorldRequest"}
@@ -775,6 +825,8 @@ components:
         steps_left: {type: integer, minimum: 0, description: "data sessions: uploaded experiences not yet learned"}
         failed: {type: boolean}
         last_step: {$ref: "#/components/schemas/HistoryRecord"}
+        tags: {type: array, items: {type: string}, description: "set with PATCH; [] when none"}
+        notes: {type: string, description: "set with PATCH; empty when none"}
         damaged:
           type: string
           description: >-

@@ -15,3 +15,21 @@ set_tests_properties(web.planning PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 300
   LABELS browser)
+
+# Issue 15: the sessions views, and a 100,000-step session (its feed takes most of the time:
+# ~50 s on 2 idle cores, docs/benchmarks.md).
+add_test(NAME web.sessions
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/sessions.test.mjs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(web.sessions PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 300
+  LABELS browser)
+
+add_test(NAME web.long_session
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/long_session.test.mjs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(web.long_session PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 600
+  LABELS "browser;no-sanitize")

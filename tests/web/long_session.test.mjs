@@ -65,8 +65,12 @@ test('it opens with its charts drawn in at most 2 s', async () => {
   // Long tasks are watched from the first script on.
   await page.addInitScript(() => {
     window.__longTasks = [];
+    window.__draws = [];
     new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
       .observe({ type: 'longtask', buffered: true });
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) if (e.name === 'rulelab chart draw') window.__draws.push(e.duration);
+    }).observe({ type: 'measure', buffered: true });
   });
   await page.goto(`${base}/#/`);
   await page.getByRole('heading', { name: 'Sessions' }).waitFor();
@@ -88,7 +92,7 @@ test('live updates at 20 steps/s give no long task over 100 ms', async () => {
   await page.getByLabel('Steps per second').fill('20');
   // The charts in view: drawn, not skipped as off-screen work might be.
   await page.locator('.charts').scrollIntoViewIfNeeded();
-  await page.evaluate(() => { window.__longTasks = []; });
+  await page.evaluate(() => { window.__longTasks = []; window.__draws = []; });
   const before = Number(await page.locator('.charts .chart').first().getAttribute('data-points'));
   await page.getByRole('button', { name: 'Run', exact: true }).click();
   await page.waitForTimeout(10000);
@@ -96,6 +100,10 @@ test('live updates at 20 steps/s give no long task over 100 ms', async () => {
   await page.waitForTimeout(300);
   const after = Number(await page.locator('.charts .chart').first().getAttribute('data-points'));
   const tasks = await page.evaluate(() => window.__longTasks);
+  const draws = await page.evaluate(() => window.__draws);
+  figures.chart_draws = draws.length;
+  figures.chart_draw_mean_ms = Number((draws.reduce((a, x) => a + x, 0) / Math.max(1, draws.length)).toFixed(2));
+  figures.chart_draw_max_ms = Number(Math.max(0, ...draws).toFixed(2));
   figures.live_steps = after - before;
   figures.long_tasks = tasks.length;
   figures.longest_ms = tasks.length ? Math.max(...tasks) : 0;

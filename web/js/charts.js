@@ -248,6 +248,7 @@ export function stepChart(container, { title, series, yLabel, xLabel = 'step', h
   function draw() {
     scheduled = false;
     if (!plot) return;
+    const t0 = performance.now();
     internal = true;
     plot.batch(() => {
       plot.setData(display(), !zoom);
@@ -258,6 +259,8 @@ export function stepChart(container, { title, series, yLabel, xLabel = 'step', h
     // What is drawn, for tests and for the curious: all points held, and how many are drawn.
     container.dataset.points = String(cols[0].length);
     container.dataset.drawn = String(plot.data[0].length);
+    // In the browser's performance timeline (a PerformanceObserver of 'measure' sees it).
+    performance.measure('rulelab chart draw', { start: t0, end: performance.now() });
   }
 
   function schedule() {

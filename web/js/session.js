@@ -60,6 +60,15 @@ function sessionView(view, id, first, isClosed) {
   const meta = h('p', { class: 'meta' });
   const message = h('p', { class: 'error', role: 'alert' });
   const deleteButton = h('button', { type: 'button', class: 'danger' }, 'Delete session');
+  // Tags and notes, kept on the server (PATCH).
+  const tagsInput = h('input', { type: 'text', id: 'session-tags', placeholder: 'e.g. baseline, alpha 0.5', maxlength: 600 });
+  const notesInput = h('textarea', { id: 'session-notes', maxlength: 4000, placeholder: 'what this session is for' });
+  const notesSave = h('button', { type: 'submit' }, 'Save tags and notes');
+  const notesStatus = h('small', { class: 'hint', role: 'status' });
+  const notesError = h('small', { class: 'error', role: 'alert' });
+  const notesForm = h('form', { class: 'notes-form', 'aria-label': 'Tags and notes' },
+    h('label', { for: 'session-tags' }, 'Tags (comma-separated)'), tagsInput,
+    h('label', { for: 'session-notes' }, 'Notes'), notesInput, h('div', { class: 'row' }, notesSave, notesStatus), notesError);
 
   // The picture, with ids over it; or the state as text for worlds without geometry.
   const img = h('img', { class: 'world', alt: 'The world after the last step', width: PICTURE.width, height: PICTURE.height });
@@ -109,7 +118,8 @@ function sessionView(view, id, first, isClosed) {
   });
 
   view.append(h('div', { class: 'session-view' },
-    h('div', { class: 'heading' }, title, meta, message, h('div', { class: 'row' }, deleteButton)),
+    h('div', { class: 'heading' }, title, meta, message, h('details', { class: 'notes' }, h('summary', {}, 'Tags and notes'), notesForm),
+      h('div', { class: 'row' }, deleteButton)),
     h('div', { class: 'left' }, picture, selection, stateText, controls),
     h('div', { class: 'right' }, planning.element, h('h2', {}, 'Rules'), rulesFilter, rulesBox),
     chartBox, downloads));
@@ -133,8 +143,27 @@ function sessionView(view, id, first, isClosed) {
     replayButton.title = session.steps === 0 ? 'No action yet: step first' : '';
   }
 
+  function showNotes() {
+    if (document.activeElement === tagsInput || document.activeElement === notesInput) return;
+    tagsInput.value = (session.tags ?? []).join(', ');
+    notesInput.value = session.notes ?? '';
+  }
+  notesForm.addEventListener('submit', async (e) => {
+    e.preventDefault();
+    notesError.textContent = notesStatus.textContent = '';
+    const tags = tagsInput.value.split(',').map((t) => t.trim()).filter(Boolean);
+    try {
+      session = await api.patch(`/api/v1/sessions/${id}`, { tags, notes: notesInput.value });
+      notesStatus.textContent = 'Saved.';
+      showNotes();
+    } catch (err) {
+      notesError.textContent = err.message;
+    }
+  });
+
   function showSession() {
     title.textContent = session.name || `Session ${id}`;
+    showNotes();
     setTitle(session.name || `Session ${id}`);
     showMeta();
     picture.hidden = session.config.world.kind !== 'desk';
