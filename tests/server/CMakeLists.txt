@@ -29,3 +29,11 @@ add_test(NAME server.planning
 set_tests_properties(server.planning PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 600)
+
+# What the dashboard's sessions views use (issue 15): tags and notes, history columns.
+add_test(NAME server.sessions_ui
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sessions_ui_test.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server.sessions_ui PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 300)
