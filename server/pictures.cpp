@@ -24,6 +24,30 @@ Result<render::RenderOptions> Options(const Scene& scene, const PictureRequest& 
   return o;
 }
 
+// The scene with the labels the page shows: the gripper gets one (id kGripperLabel, above its
+// palm), and the table's goes to the front left corner of its top, where no object stands (at
+// the front edge's middle it sat beside whatever stood there).
+Scene Labelled(const Scene& scene) {
+  Scene out = scene;
+  const ScenePart* top = nullptr;
+  const ScenePart* palm = nullptr;
+  for (const ScenePart& p : scene.parts) {
+    if (p.role == "table" && (!top || p.size[0] * p.size[1] > top->size[0] * top->size[1])) top = &p;
+    if (p.role == "gripper" && (!palm || p.position[2] > palm->position[2])) palm = &p;
+  }
+  for (SceneObject& o : out.objects) {
+    if (o.kind == "table" && top) {
+      o.anchor = {top->position[0] - 0.5f * top->size[0] + 0.06f, top->position[1] - 0.5f * top->size[1] + 0.04f,
+                  top->position[2] + 0.5f * top->size[2]};
+    }
+  }
+  if (palm) {
+    out.objects.push_back(
+        {kGripperLabel, "gripper", {palm->position[0], palm->position[1], palm->position[2] + 0.5f * palm->size[2]}});
+  }
+  return out;
+}
+
 }  // namespace
 
 Pictures::Pictures() = default;
@@ -57,7 +81,7 @@ Result<Snapshot> Pictures::Take(const std::string& session, int64_t step, const 
     if (it != cache_.end() && it->second.key == key) return it->second.picture;
   }
   RULELAB_ASSIGN_OR_RETURN(render::RendererPool * pool, Renderers());
-  RULELAB_ASSIGN_OR_RETURN(render::RenderedPng png, pool->RenderPng(scene, options));
+  RULELAB_ASSIGN_OR_RETURN(render::RenderedPng png, pool->RenderPng(Labelled(scene), options));
   Snapshot picture{std::move(png.png), api::LabelsText(Labels(png.anchors))};
   std::lock_guard<std::mutex> lock(mu_);
   cache_[session] = {key, picture};
@@ -68,6 +92,7 @@ Result<std::string> Pictures::Replay(int64_t step, const Scene& scene, std::vect
                                      const PictureRequest& r) {
   RULELAB_ASSIGN_OR_RETURN(render::RenderOptions options, Options(scene, r));
   if (frames.size() > render::kMaxReplayFrames) frames.resize(render::kMaxReplayFrames);
+  for (Scene& f : frames) f = Labelled(f);
   std::vector<api::ReplayFrame> drawn;
   if (!frames.empty()) {
     RULELAB_ASSIGN_OR_RETURN(render::RendererPool * pool, Renderers());

@@ -27,6 +27,9 @@ class RendererPool;
 
 namespace rulelab::server {
 
+// The label id of the gripper (not an object of the world): the page marks it, selects nothing.
+inline constexpr ObjectId kGripperLabel = -1;
+
 // A picture as a request asks for it (?width=&height=&camera=).
 struct PictureRequest {
   int width = 640;
