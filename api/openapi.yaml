@@ -353,6 +353,7 @@ paths:
         The PNG, with the label anchors in the header `X-Rulelab-Labels`: a JSON array of
         `{"id", "x", "y", "visible"}` (pixels from the top-left corner; `visible` is false when
         the object is out of view or hidden), so a page can write the rules' object ids over it.
+        The gripper has a label too, with id -1 (it is not an object of the world).
       responses:
         "200":
           description: The picture.
@@ -674,7 +675,7 @@ components:
       type: object
       required: [id, x, y, visible]
       properties:
-        id: {type: integer}
+        id: {type: integer, description: "the object's id; -1 for the gripper"}
         x: {type: number}
         y: {type: number}
         visible: {type: boolean}
