@@ -285,7 +285,8 @@ class DeskTest(ServerTest):
         self.assertTrue(png.startswith(b"\x89PNG\r\n\x1a\n"))
         labels = json.loads(headers["x-rulelab-labels"])
         _, state = self.server.json("GET", f"/api/v1/sessions/{sid}/state", expect=200)
-        self.assertEqual(sorted(l["id"] for l in labels), sorted(state["state"]["objects"]))
+        # Every object's label, and the gripper's (id -1).
+        self.assertEqual(sorted(l["id"] for l in labels), sorted([-1] + state["state"]["objects"]))
         visible = [l for l in labels if l["visible"]]
         self.assertTrue(visible)
         for l in visible:
