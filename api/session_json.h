@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -121,6 +122,29 @@ Result<HistoryRecord> HistoryRecordFromText(std::string_view text);
 // records' texts (HistoryRecordText), so that reading a long history costs copies, not a
 // serialisation.
 std::string HistoryBody(const std::vector<std::string>& record_texts);
+
+// The history as columns, for charts of long sessions (GET .../history?format=columns):
+// {"count":N,"columns":{"<field>":[value per record], ...}}, a fraction of the records' JSON.
+// The fields a client may ask for are kHistoryColumns; a score of -inf is null. Numbers are
+// written in their shortest form that reads back exactly.
+inline constexpr const char* kHistoryColumns[] = {"step", "learn_ms", "step_ms", "score", "experiences_seen",
+                                                  "experiences_stored", "rules", "outcome_probability",
+                                                  "surprise", "reward"};
+// `list` is comma-separated field names (empty: all of kHistoryColumns). InvalidArgument (field
+// "fields") naming the first unknown or repeated one.
+Result<std::vector<std::string>> HistoryColumnFields(std::string_view list);
+// The numbers of one record that the columns can show: what a session keeps of every step
+// (about 70 bytes; the records themselves only for its latest steps).
+struct HistoryPoint {
+  int64_t step = 0;
+  double learn_seconds = 0, step_seconds = 0, score = 0;
+  uint32_t experiences_seen = 0, experiences_stored = 0, rules = 0;
+  bool surprise = false;
+  double outcome_probability = 0, reward = 0;
+};
+HistoryPoint PointOf(const HistoryRecord& r);
+// REQUIRES: `fields` from HistoryColumnFields.
+std::string HistoryColumnsBody(std::span<const HistoryPoint> points, const std::vector<std::string>& fields);
 
 // The stored forms of a session (server/store.h): its normalised creation request, each
 // step's experience and the random agent's generator state after it, and learner snapshots.

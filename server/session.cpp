@@ -119,6 +119,7 @@ Status Session::Persist(const HistoryRecord& r, const std::string& record_json, 
 
 void Session::AppendHistoryLocked(const HistoryRecord& r, std::string record_json) {
   ++steps_;
+  points_.push_back(api::PointOf(r));
   history_.push_back(r);
   history_texts_.push_back(std::move(record_json));
   const size_t cached = std::max<size_t>(1, env_.limits.cached_steps);
@@ -281,6 +282,12 @@ Result<std::vector<HistoryRecord>> Session::History(int64_t since) const {
     records.push_back(std::move(r));
   }
   return records;
+}
+
+std::string Session::HistoryColumns(int64_t since, const std::vector<std::string>& fields) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  const size_t from = static_cast<size_t>(std::clamp<int64_t>(since, 0, static_cast<int64_t>(points_.size())));
+  return api::HistoryColumnsBody(std::span<const api::HistoryPoint>(points_).subspan(from), fields);
 }
 
 std::optional<HistoryRecord> Session::LastStep() const {

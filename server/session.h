@@ -8,7 +8,7 @@
 // Memory: a session keeps the history records of its latest `limits.cached_steps` steps; the
 // records and experiences of older steps are read back from the Store, which holds every step
 // that was published. What grows with its steps is the learner's experience set (a full
-// setting learns from all of them).
+// setting learns from all of them) and ~70 bytes a step of chart numbers (api::HistoryPoint).
 //
 // Persistence: every step is appended to the Store in one transaction before it is
 // published; every `snapshot_interval` steps the learner's whole state goes with it. A
@@ -90,6 +90,9 @@ class Session {
   // The same as the body of GET .../history (api::HistoryBody); each record is serialised
   // once, when its step is published, so reading a long history costs copies.
   Result<std::string> HistoryBody(int64_t since = 0) const;
+  // The body of GET .../history?format=columns (api::HistoryColumnsBody) for the steps after
+  // `since`: written under the lock from every step's points (HistoryPoint), without copying.
+  std::string HistoryColumns(int64_t since, const std::vector<std::string>& fields) const;
   std::optional<HistoryRecord> LastStep() const;  // none before the first step
   size_t NumExperiences() const;
   // The experiences of steps offset + 1 .. offset + limit (fewer at the end), from the store.
@@ -181,6 +184,7 @@ class Session {
   int64_t steps_ = 0;                  // steps published
   std::deque<HistoryRecord> history_;  // the latest steps' records, at most limits.cached_steps
   std::deque<std::string> history_texts_;  // and their texts (api::HistoryRecordText)
+  std::vector<api::HistoryPoint> points_;  // every step's, for the charts
   State state_;
   RuleSet rules_;
   std::vector<GroundAtom> actions_;

@@ -68,7 +68,22 @@ void GetSession(Services& s, const httplib::Request& req, httplib::Response& res
       if (summary.id == req.matches[1]) return SendJson(res, 200, api::SessionBody(summary));
     }
   }
-  if (auto session = SessionOr404(s, req, res)) SendJson(res, 200, api::SessionBody(Summary(*session)));
+  if (auto session = SessionOr404(s, req, res)) {
+    api::SessionSummary summary = Summary(*session);
+    summary.notes = s.sessions.Notes(session->id());
+    SendJson(res, 200, api::SessionBody(summary));
+  }
+}
+
+void PatchSession(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto session = SessionOr404(s, req, res);
+  if (!session) return;
+  auto notes = api::SessionNotesFromBody(req.body, s.sessions.Notes(session->id()));
+  if (!notes.ok()) return SendError(res, notes.error());
+  if (Status st = s.sessions.SetNotes(session->id(), notes.value()); !st.ok()) return SendError(res, st.error());
+  api::SessionSummary summary = Summary(*session);
+  summary.notes = notes.value();
+  SendJson(res, 200, api::SessionBody(summary));
 }
 
 void DeleteSession(Services& s, const httplib::Request& req, httplib::Response& res) {
@@ -172,10 +187,16 @@ void GetRules(Services& s, const httplib::Request& req, httplib::Response& res) 
 void GetHistory(Services& s, const httplib::Request& req, httplib::Response& res) {
   auto session = SessionOr404(s, req, res);
   if (!session) return;
-  auto format = FormatParam(req, {"json", "csv"});
+  auto format = FormatParam(req, {"json", "csv", "columns"});
   if (!format.ok()) return SendError(res, format.error());
   auto since = IntParam(req, "since", 0, 0, 1LL << 40);
   if (!since.ok()) return SendError(res, since.error());
+  if (format.value() == "columns") {
+    // Charts of long sessions: a few numbers per step, not each record's JSON.
+    auto fields = api::HistoryColumnFields(Param(req, "fields", ""));
+    if (!fields.ok()) return SendError(res, fields.error());
+    return SendJson(res, 200, session->HistoryColumns(since.value(), fields.value()));
+  }
   if (format.value() == "csv") {
     auto records = session->History(since.value());
     if (!records.ok()) return SendError(res, records.error());
