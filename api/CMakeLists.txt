@@ -7,7 +7,7 @@ add_library(rulelab_api
   world_spec.cpp
   session_json.cpp
   plan_json.cpp
-  server_json.cpp
+  server_json.cpp research_json.cpp
   base64.cpp
   scenario_json.cpp
 )

@@ -1,6 +1,7 @@
 #include "api/experiment_json.h"
 
 #include "api/json_check.h"
+#include "engine/experiment/comparison.h"
 #include "api/learner_json.h"
 
 namespace rulelab::api {
@@ -197,6 +198,43 @@ Json PlanningJson(const ExperimentResult& r) {
           {"curve", std::move(by_setting)}};
 }
 
+// {"<metric>":{"higher_is_better","best","runs","mean":{"<setting>":x},
+//              "paired":{"<baseline>":{"<setting>":{"runs","mean","sd"[,"low","high"]}}}}}
+// for the metrics some run measured.
+Json ComparisonJson(const ExperimentResult& r) {
+  Json out = Json::object();
+  const auto& names = r.spec.settings;
+  for (ComparedMetric m : kComparedMetrics) {
+    const auto per_run = PerRunMetric(r, m);
+    const std::optional<int> best = BestSetting(per_run, m);
+    if (!best) continue;
+    Json mean = Json::object(), paired = Json::object();
+    int runs = 0;
+    for (size_t b = 0; b < names.size(); ++b) {
+      Json against = Json::object();
+      for (size_t s = 0; s < names.size(); ++s) {
+        const PairedDifference d = Paired(per_run, static_cast<int>(s), static_cast<int>(b));
+        Json x = {{"runs", d.runs}, {"mean", Number(d.mean)}, {"sd", Number(d.sd)}};
+        if (d.low) x["low"] = Number(*d.low), x["high"] = Number(*d.high);
+        against[names[s]] = std::move(x);
+      }
+      paired[names[b]] = std::move(against);
+    }
+    for (size_t s = 0; s < names.size(); ++s) {
+      double sum = 0;
+      int n = 0;
+      for (const auto& x : per_run[s]) {
+        if (x) sum += *x, ++n;
+      }
+      mean[names[s]] = n ? Number(sum / n) : Json(nullptr);
+      runs = std::max(runs, n);
+    }
+    out[ComparedMetricName(m)] = {{"higher_is_better", HigherIsBetter(m)}, {"best", names[static_cast<size_t>(*best)]},
+                                 {"runs", runs}, {"mean", std::move(mean)}, {"paired", std::move(paired)}};
+  }
+  return out;
+}
+
 }  // namespace
 
 Json SummaryJson(const ExperimentResult& r) {
@@ -212,7 +250,9 @@ Json SummaryJson(const ExperimentResult& r) {
                     {"mean_score", Number(p.mean_score)},
                     {"sd_score", Number(p.sd_score)},
                     {"mean_experiences_stored", p.mean_stored},
-                    {"mean_rules", p.mean_rules}};
+                    {"mean_rules", p.mean_rules},
+                    {"mean_penalty", Number(p.mean_penalty)},
+                    {"mean_log_likelihood_per_experience", Number(p.mean_log_likelihood_per_experience)}};
       // Only on the steps they were measured.
       if (p.mean_held_out_log_likelihood) point["mean_held_out_log_likelihood"] = Number(*p.mean_held_out_log_likelihood);
       if (p.mean_variational_distance) point["mean_variational_distance"] = Number(*p.mean_variational_distance);
@@ -224,10 +264,43 @@ Json SummaryJson(const ExperimentResult& r) {
             {"seed", r.spec.seed},         {"seconds", r.seconds}, {"cancelled", r.cancelled},
             {"summary", by_setting}};
   if (r.spec.evaluate) j["planning"] = PlanningJson(r);
+  j["complete_runs"] = r.CompleteRuns().size();
+  j["comparison"] = ComparisonJson(r);
   return j;
 }
 
 std::string SummaryText(const ExperimentResult& r) { return SummaryJson(r).dump(); }
+
+std::string ExperimentRunText(const ExperimentResult& r, const Vocabulary& vocabulary, int run) {
+  Json settings = Json::object();
+  for (size_t s = 0; s < r.spec.settings.size(); ++s) {
+    settings[r.spec.settings[s]] = {{"rules", nullptr}, {"curve", Json::array()}};
+  }
+  for (const StepRecord& x : r.records) {
+    if (x.run != run) continue;
+    Json p = {{"step", x.step},
+              {"seconds", x.seconds},
+              {"score", Number(x.score)},
+              {"log_likelihood", Number(x.log_likelihood)},
+              {"penalty", Number(x.penalty)},
+              {"experiences_stored", x.experiences_stored},
+              {"rules", x.rules}};
+    if (x.held_out_log_likelihood) p["held_out_log_likelihood"] = Number(*x.held_out_log_likelihood);
+    if (x.variational_distance) p["variational_distance"] = Number(*x.variational_distance);
+    settings[r.spec.settings[static_cast<size_t>(x.setting)]]["curve"].push_back(std::move(p));
+  }
+  for (const FinalRules& f : r.final_rules) {
+    if (f.run == run) settings[r.spec.settings[static_cast<size_t>(f.setting)]]["rules"] = ToJson(vocabulary, f.rules);
+  }
+  return Json({{"run", run}, {"settings", std::move(settings)}}).dump();
+}
+
+std::string ExperimentRunBody(std::string_view stored, const std::string& id) {
+  Json j = check::ParseStored(stored);
+  if (!j.is_object()) j = Json::object();
+  j["experiment"] = id;
+  return j.dump();
+}
 
 std::string ExperimentText(const ExperimentStatus& e, bool with_summary) {
   Json request = check::ParseStored(e.request);
@@ -270,7 +343,9 @@ int StoredRuns(std::string_view request) {
 
 int StoredRunsDone(std::string_view summary) {
   const Json j = check::ParseStored(summary);
-  return j.is_object() ? j.value("runs", 0) : 0;
+  // "complete_runs" since partial results of cancelled experiments are kept; before, a stored
+  // summary was always of all runs.
+  return j.is_object() ? j.value("complete_runs", j.value("runs", 0)) : 0;
 }
 
 }  // namespace rulelab::api

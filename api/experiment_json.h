@@ -68,6 +68,15 @@ ExperimentSpec ToExperimentSpec(const ExperimentRequest& r);
 Json SummaryJson(const ExperimentResult& r);
 std::string SummaryText(const ExperimentResult& r);
 
+// One run's drill-down, as GET /api/v1/experiments/{id}/runs/{run} serves it:
+// {"run","settings":{"<setting>":{"rules":<rule set JSON, the rules it ended the run with>|null,
+//   "curve":[{"step","seconds","score","log_likelihood","penalty","experiences_stored","rules"
+//             [,"held_out_log_likelihood"][,"variational_distance"]}...]}}}
+// `vocabulary` is the world's (the rules' symbols). A setting a cancel cut short has a shorter
+// curve and null rules.
+std::string ExperimentRunText(const ExperimentResult& r, const Vocabulary& vocabulary, int run);
+std::string ExperimentRunBody(std::string_view stored, const std::string& id);  // {"experiment":id,...stored}
+
 // An experiment as GET /api/v1/experiments/{id} shows it.
 struct ExperimentStatus {
   std::string id;

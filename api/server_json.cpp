@@ -69,16 +69,14 @@ std::string StateBody(int64_t step, const Vocabulary& v, const State& state, con
   return Json({{"step", step}, {"state", ToJson(v, state)}, {"derived", derived}, {"text", ToString(v, state)}}).dump();
 }
 
-std::string RulesBody(int64_t step, const Vocabulary& v, const RuleSet& rules, const std::vector<int>& changed) {
+std::string RulesBody(int64_t step, const Vocabulary& v, const RuleSet& rules, const std::vector<int>& changed,
+                      const std::vector<double>& covered) {
   Json j = ToJson(v, rules);
   Json texts = Json::array();
   for (const Rule& r : rules.rules) texts.push_back(FormatRule(v, r));
-  return Json({{"step", step},
-               {"rules", j["rules"]},
-               {"default_rule", j["default_rule"]},
-               {"changed", changed},
-               {"text", texts}})
-      .dump();
+  Json body = {{"step", step}, {"rules", j["rules"]}, {"default_rule", j["default_rule"]}, {"changed", changed}, {"text", texts}};
+  if (covered.size() == rules.rules.size() && !covered.empty()) body["covered"] = covered;
+  return body.dump();
 }
 
 std::string ExperiencesBody(size_t total, long long offset, long long limit, const Vocabulary& v,

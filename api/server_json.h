@@ -43,8 +43,10 @@ std::string StepBody(const HistoryRecord& r);                         // {"step"
 // {"step","state","derived","text"}: `facts` (the derived facts of `state`) may be null when
 // they could not be derived; "derived" is then empty.
 std::string StateBody(int64_t step, const Vocabulary& v, const State& state, const Facts* facts);
-// {"step","rules","default_rule","changed","text"}
-std::string RulesBody(int64_t step, const Vocabulary& v, const RuleSet& rules, const std::vector<int>& changed);
+// {"step","rules","default_rule","changed","text"[,"covered"]}: "covered" (per rule, the
+// experiences seen it covers) when given.
+std::string RulesBody(int64_t step, const Vocabulary& v, const RuleSet& rules, const std::vector<int>& changed,
+                      const std::vector<double>& covered = {});
 // {"total","offset","limit","experiences"}
 std::string ExperiencesBody(size_t total, long long offset, long long limit, const Vocabulary& v,
                             const std::vector<Experience>& page);

@@ -247,6 +247,10 @@ Json ToJson(const HistoryRecord& r) {
             {"learn_ms", 1e3 * r.learn_seconds},
             {"step_ms", 1e3 * r.step_seconds},
             {"score", Number(r.score)},
+            {"log_likelihood", Number(r.log_likelihood)},
+            {"penalty", Number(r.penalty)},
+            {"mean_log_likelihood",
+             Number(r.experiences_seen ? r.log_likelihood / static_cast<double>(r.experiences_seen) : 0.0)},
             {"experiences_seen", r.experiences_seen},
             {"experiences_stored", r.experiences_stored},
             {"rules", r.rules},
@@ -259,6 +263,8 @@ Json ToJson(const HistoryRecord& r) {
             {"outcome", r.outcome},
             {"outcome_probability", Number(r.outcome_probability)},
             {"surprise", r.surprise}};
+  if (r.held_out_log_likelihood) j["held_out_log_likelihood"] = Number(*r.held_out_log_likelihood);
+  if (r.variational_distance) j["variational_distance"] = Number(*r.variational_distance);
   if (r.episode >= 0) {
     Json plan = Json::array();
     for (const PlannedStep& s : r.plan) plan.push_back(ToJson(s));
@@ -294,6 +300,12 @@ Result<HistoryRecord> HistoryRecordFromText(std::string_view text) {
     r.changed_rules = j.at("changed_rules").get<std::vector<int>>();
     r.state_changed = j.at("state_changed").get<bool>();
     // Records stored before the members below existed keep their defaults.
+    if (j.contains("log_likelihood")) {
+      r.log_likelihood = j.at("log_likelihood").is_null() ? -INFINITY : j.at("log_likelihood").get<double>();
+      r.penalty = number(j.at("penalty"));
+    }
+    if (j.contains("held_out_log_likelihood")) r.held_out_log_likelihood = number(j.at("held_out_log_likelihood"));
+    if (j.contains("variational_distance")) r.variational_distance = number(j.at("variational_distance"));
     if (j.contains("policy")) {
       r.policy = j.at("policy").get<std::string>();
       r.decision = j.at("decision").get<std::string>();

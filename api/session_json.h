@@ -82,6 +82,15 @@ struct HistoryRecord {
   double learn_seconds = 0;
   double step_seconds = 0;     // world, planning and learning together
   double score = 0;
+  // The score's parts (score = log_likelihood - penalty); the log-likelihood is a sum over the
+  // experiences seen (it falls as they accumulate), log_likelihood / experiences_seen its mean.
+  double log_likelihood = 0;
+  double penalty = 0;
+  // Held-out metrics (engine/learn/metrics.h) on the steps that measure them (the session's
+  // held-out set, every kHeldOutEvery steps): mean log-likelihood per held-out experience and,
+  // in a rules world, the variational distance to the true rules.
+  std::optional<double> held_out_log_likelihood;
+  std::optional<double> variational_distance;
   uint64_t experiences_seen = 0;
   size_t experiences_stored = 0;
   size_t rules = 0;            // without the default rule
@@ -107,10 +116,12 @@ struct HistoryRecord {
   double reward = 0;               // the task's reward after the step
   bool goal_reached = false;
 };
-// {"step","action","learn_ms","step_ms","score","experiences_seen","experiences_stored",
+// {"step","action","learn_ms","step_ms","score","log_likelihood","penalty",
+//  "mean_log_likelihood" (per experience seen),"experiences_seen","experiences_stored",
 //  "rules","changed_rules","state_changed","policy","decision","predicted","predicted_rule",
 //  "outcome","outcome_probability","surprise"} and, in planning sessions, "episode","episode_step",
 //  "episode_over","task","plan","plan_value","plan_ms","reason","reward","goal_reached";
+//  [,"held_out_log_likelihood"][,"variational_distance"] on the steps that measure them;
 //  a score of -inf is null. Records stored before planning existed read back with the defaults.
 Json ToJson(const HistoryRecord& r);
 std::string HistoryRecordText(const HistoryRecord& r);

@@ -16,6 +16,8 @@ add_library(rulelab_server
   session_registry.cpp
   session.cpp
   session_plan.cpp
+  session_research.cpp
+  research_handlers.cpp
   plan_handlers.cpp
   jobs.cpp
   experiments.cpp

@@ -64,7 +64,7 @@ void GetExperiment(Services& s, const httplib::Request& req, httplib::Response& 
   if (!format.ok()) return SendError(res, format.error());
   const api::ExperimentStatus status = e->Status();
   if (format.value() == "json") return SendJson(res, 200, api::ExperimentBody(status, true));
-  if (status.status != "done") {
+  if (status.summary.empty()) {
     return SendError(res, 409, "not_done", "the experiment has no results (" + status.status + ")");
   }
   res.set_content(e->csv(), "text/csv");
@@ -78,6 +78,24 @@ void DeleteExperiment(Services& s, const httplib::Request& req, httplib::Respons
   if (!deleted.value()) return SendJson(res, 202, api::ExperimentBody(e->Status(), false));  // cancelling
   s.events.CloseTopic("experiment:" + e->id());
   res.status = 204;
+}
+
+void GetExperimentRun(Services& s, const httplib::Request& req, httplib::Response& res) {
+  auto e = ExperimentOr404(s, req, res);
+  if (!e) return;
+  const std::string text = req.matches[2];
+  const api::ExperimentStatus status = e->Status();
+  int run = -1;
+  if (!text.empty() && text.size() <= 4 && text.find_first_not_of("0123456789") == std::string::npos) run = std::stoi(text);
+  if (run < 0 || run >= status.runs) {
+    return SendError(res, Error::InvalidArgument("run: an integer in [0, " + std::to_string(status.runs - 1) + "]", "run"));
+  }
+  auto stored = s.experiments.Run(e, run);
+  if (!stored.ok()) return SendError(res, stored.error());
+  if (!stored.value()) {
+    return SendError(res, 409, "not_done", "run " + text + " has no results (" + status.status + ")");
+  }
+  SendJson(res, 200, api::ExperimentRunBody(*stored.value(), e->id()));
 }
 
 void ExperimentEvents(Services& s, const httplib::Request& req, httplib::Response& res) {

@@ -75,11 +75,22 @@ void Experiments::Run(const std::shared_ptr<Experiment>& e) {
   if (result.ok() && result.value().cancelled && e->interrupted_) return;  // it runs again at the next start
   if (!result.ok()) {
     PersistEnd(e, "failed", "", "", result.error().message());
-  } else if (result.value().cancelled) {
-    PersistEnd(e, "cancelled", "", "", "");
-  } else {
-    PersistEnd(e, "done", api::SummaryText(result.value()), StepsCsv(result.value()), "");
+    return;
   }
+  // Each run's drill-down (its curves and the rules each setting ended with), stored before
+  // the end is shown, so that a client that sees "done" or "cancelled" finds them. A store
+  // that refuses them loses the drill-down, not the results.
+  if (auto world = e->world_(); world.ok()) {
+    std::vector<std::pair<int, std::string>> runs;
+    for (int run = 0; run < e->spec_.runs; ++run) {
+      runs.emplace_back(run, api::ExperimentRunText(result.value(), world.value()->vocabulary(), run));
+    }
+    (void)store_.SaveExperimentRuns(e->id_, runs);
+  }
+  // A cancelled experiment keeps what it measured: the summary and CSV of the runs done (and
+  // of the steps the cut-short runs reached; the paired comparison uses complete runs only).
+  PersistEnd(e, result.value().cancelled ? "cancelled" : "done", api::SummaryText(result.value()),
+             StepsCsv(result.value()), "");
 }
 
 void Experiments::PersistEnd(const std::shared_ptr<Experiment>& e, std::string status, std::string summary,
@@ -143,6 +154,10 @@ Status Experiments::Restore() {
   }
   for (const auto& e : to_resume) pool_.Submit([this, e] { Run(e); });
   return Status::Ok();
+}
+
+Result<std::optional<std::string>> Experiments::Run(const std::shared_ptr<Experiment>& e, int run) const {
+  return store_.ExperimentRun(e->id_, run);
 }
 
 std::shared_ptr<Experiment> Experiments::Find(const std::string& id) const {

@@ -35,7 +35,7 @@ class Experiment {
   const std::string& id() const { return id_; }
   api::ExperimentStatus Status() const;  // a copy of where it is, with its results when done
   bool running() const;
-  std::string csv() const;  // steps.csv; REQUIRES: done
+  std::string csv() const;  // steps.csv; REQUIRES: done or cancelled (then partial)
 
  private:
   friend class Experiments;
@@ -72,6 +72,9 @@ class Experiments {
   // (IsExperimentLimit) or the store cannot save it.
   Status Start(const std::shared_ptr<Experiment>& e);
   std::shared_ptr<Experiment> Find(const std::string& id) const;
+  // Run `run`'s drill-down as stored (api::ExperimentRunText); nullopt when there is none (a
+  // running experiment, a run a cancel skipped, an experiment stored before drill-downs).
+  Result<std::optional<std::string>> Run(const std::shared_ptr<Experiment>& e, int run) const;
   std::vector<std::shared_ptr<Experiment>> All() const;  // in id order
   // A running experiment is cancelled: it stops after the run in progress and stays listed as
   // "cancelled". Any other is deleted (from the store too); true then.

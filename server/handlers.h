@@ -53,6 +53,9 @@ void GetHistory(Services&, const httplib::Request&, httplib::Response&);
 void GetExperiences(Services&, const httplib::Request&, httplib::Response&);
 void GetActions(Services&, const httplib::Request&, httplib::Response&);
 void SessionEvents(Services&, const httplib::Request&, httplib::Response&);
+// A session's research views (research_handlers.cpp).
+void GetRuleHistory(Services&, const httplib::Request&, httplib::Response&);
+void GetRuleExperiences(Services&, const httplib::Request&, httplib::Response&);
 // Pictures (picture_handlers.cpp).
 void GetSnapshot(Services&, const httplib::Request&, httplib::Response&);
 void GetReplay(Services&, const httplib::Request&, httplib::Response&);
@@ -69,6 +72,7 @@ void ListExperiments(Services&, const httplib::Request&, httplib::Response&);
 void GetExperiment(Services&, const httplib::Request&, httplib::Response&);
 void DeleteExperiment(Services&, const httplib::Request&, httplib::Response&);
 void ExperimentEvents(Services&, const httplib::Request&, httplib::Response&);
+void GetExperimentRun(Services&, const httplib::Request&, httplib::Response&);
 
 // The session named by the route's first match, or nullptr after answering 404.
 std::shared_ptr<Session> SessionOr404(Services& s, const httplib::Request& req, httplib::Response& res);

@@ -14,6 +14,8 @@ const std::vector<Route>& RouteTable() {
       {"POST", "/api/v1/sessions/{id}/steps", PostSteps},
       {"GET", "/api/v1/sessions/{id}/state", GetState},
       {"GET", "/api/v1/sessions/{id}/rules", GetRules},
+      {"GET", "/api/v1/sessions/{id}/rules/history", GetRuleHistory},
+      {"GET", "/api/v1/sessions/{id}/rules/{rule}/experiences", GetRuleExperiences},
       {"GET", "/api/v1/sessions/{id}/history", GetHistory},
       {"GET", "/api/v1/sessions/{id}/experiences", GetExperiences},
       {"GET", "/api/v1/sessions/{id}/actions", GetActions},
@@ -30,6 +32,7 @@ const std::vector<Route>& RouteTable() {
       {"GET", "/api/v1/experiments/{id}", GetExperiment},
       {"DELETE", "/api/v1/experiments/{id}", DeleteExperiment},
       {"GET", "/api/v1/experiments/{id}/events", ExperimentEvents},
+      {"GET", "/api/v1/experiments/{id}/runs/{run}", GetExperimentRun},
       // Unknown API paths are 404 JSON; anything else is the dashboard's static files.
       {"GET", "/api/.*", UnknownApiPath, RouteKind::kFallback},
       {"GET", "/.*", ServeStatic, RouteKind::kFallback},

@@ -59,6 +59,7 @@ Result<std::unique_ptr<Session>> Session::Create(std::string id, const api::Sess
     s->state_ = s->data_.front().pre;
   }
   s->learner_ = std::make_unique<learn::Learner>(*s->vocabulary_, request.learner);
+  s->factory_ = factory;
   if (request.policy.kind == api::PolicyKind::kPlan) RULELAB_RETURN_IF_ERROR(s->CreateAgent(factory));
   return s;
 }
@@ -95,6 +96,10 @@ HistoryRecord Session::Learn(const Experience& e, const std::string& action_text
   r.learn_seconds = report.statistics.seconds;
   r.step_seconds = world_seconds + r.learn_seconds;
   r.score = report.score;
+  r.log_likelihood = report.log_likelihood;
+  r.penalty = report.penalty;
+  covered_next_ = report.covered;
+  MeasureHeldOut(r, report.rules);
   r.experiences_seen = report.experiences_seen;
   r.experiences_stored = report.experiences_stored;
   r.rules = report.rules.rules.size();
@@ -124,11 +129,13 @@ void Session::AppendHistoryLocked(const HistoryRecord& r, const std::string& rec
 
 void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e, AgentView* view) {
   RuleSet rules = learner_->rules();
+  StoreRuleVersion(r, rules, Rules().rules.size());
   if (view) {
     std::lock_guard<std::mutex> lock(mu_);
     AppendHistoryLocked(r, record_json);
     experiences_.push_back(std::move(e));
     rules_ = std::move(rules);
+    covered_ = covered_next_;
     PublishAgentLocked(r, std::move(*view));
     return;
   }
@@ -140,6 +147,7 @@ void Session::Publish(const HistoryRecord& r, const std::string& record_json, Ex
   state_ = world_ ? world_->state() : e.post;
   experiences_.push_back(std::move(e));
   rules_ = std::move(rules);
+  covered_ = covered_next_;
   actions_ = std::move(actions);
   scene_ = std::move(scene);
   frames_ = std::move(frames);
@@ -247,6 +255,7 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
     state_ = experiences_.back().post;
   }
   rules_ = learner_->rules();
+  covered_ = learner_->report().covered;
   return Status::Ok();
 }
 
@@ -291,7 +300,7 @@ RuleSet Session::Rules() const {
 
 Session::PublishedRules Session::RulesWithStep() const {
   std::lock_guard<std::mutex> lock(mu_);
-  PublishedRules p{rules_, static_cast<int64_t>(history_.size()), {}};
+  PublishedRules p{rules_, static_cast<int64_t>(history_.size()), {}, covered_};
   if (!history_.empty()) p.changed = history_.back().changed_rules;
   return p;
 }

@@ -94,6 +94,7 @@ class Session {
     RuleSet rules;
     int64_t step = 0;
     std::vector<int> changed;
+    std::vector<double> covered;  // per rule: the experiences seen it covers (LearnReport::covered)
   };
   PublishedRules RulesWithStep() const;
   std::vector<GroundAtom> Actions() const;  // the valid actions now (none for data sessions)
@@ -110,6 +111,26 @@ class Session {
   std::vector<Scene> EpisodeScenes(int index) const;
   static constexpr size_t kKeptEpisodeScenes = 20;
   static constexpr size_t kMaxEpisodeScenes = 240;  // render::kMaxReplayFrames
+
+  // Research views (issue 15; session_research.cpp). Held-out metrics are measured every
+  // kHeldOutEvery steps, on a held-out set sampled once (at the first step that measures) from
+  // the session's world with its seed (SampleHeldOut): kHeldOutTrajectories separate
+  // trajectories of kHeldOutSteps random actions (fewer in the desk world, whose physics is
+  // slow: kDeskHeldOutTrajectories). Data sessions have no world and no held-out metrics.
+  static constexpr int64_t kHeldOutEvery = 10;
+  static constexpr int kHeldOutTrajectories = 20, kDeskHeldOutTrajectories = 3, kHeldOutSteps = 25,
+                       kDeskHeldOutSteps = 10;
+  // The experiences (indices into the session's experiences, from `offset` on) that rule
+  // `rule` of the published rules covers, at most `limit`; `total` gets how many it covers in
+  // all. Fails (kInvalidArgument, field "rule") for a rule the set does not have.
+  struct CoveredExperiences {
+    int64_t step = 0;  // the rules' step
+    size_t total = 0;
+    std::vector<std::pair<size_t, Experience>> experiences;
+  };
+  Result<CoveredExperiences> ExperiencesCoveredBy(int rule, size_t offset, size_t limit) const;
+  // The rule set's stored versions (Store::RuleVersions), by step.
+  Result<RuleVersionPage> RuleVersions(int64_t offset, int64_t limit) const;
   // A plan for the request's goal (or the planning session's current task) in the current
   // state with the current rules, acting on nothing and storing nothing. Thread-safe, and
   // independent of a running step (it plans on copies of what is published); slow (a planner
@@ -145,6 +166,15 @@ class Session {
                                   Experience& e, AgentView& view);
   void PublishAgentLocked(const HistoryRecord& r, AgentView view);
   void PublishEpisodeStartLocked(int index, const plan::Task& task, std::optional<Scene> start, int64_t first_step);
+  // Research views (session_research.cpp): the held-out metrics of step r (when it measures
+  // them), and the rule set's version when its structure changed.
+  void MeasureHeldOut(HistoryRecord& r, const RuleSet& rules);
+  void StoreRuleVersion(const HistoryRecord& r, const RuleSet& rules, size_t rules_before);
+  struct HeldOutJudge;
+  std::shared_ptr<HeldOutJudge> held_out_;  // the stepping thread's; made at first use
+  bool held_out_failed_ = false;
+  WorldFactory factory_;                    // none for data sessions
+  std::vector<double> covered_next_;        // the stepping thread's, published as covered_
   std::string id_;
   api::SessionRequest request_;
   double created_ = 0;
@@ -173,6 +203,7 @@ class Session {
   std::vector<Experience> experiences_;
   State state_;
   RuleSet rules_;
+  std::vector<double> covered_;
   std::vector<GroundAtom> actions_;
   std::optional<Scene> scene_;
   std::vector<Scene> frames_;

@@ -159,7 +159,7 @@ void GetRules(Services& s, const httplib::Request& req, httplib::Response& res) 
     return res.set_content(ppddl::WriteDomain(exported.value().domain), "text/plain");
   }
   if (format.value() == "text") return res.set_content(FormatRuleSet(v, published.rules), "text/plain");
-  SendJson(res, 200, api::RulesBody(published.step, v, published.rules, published.changed));
+  SendJson(res, 200, api::RulesBody(published.step, v, published.rules, published.changed, published.covered));
 }
 
 void GetHistory(Services& s, const httplib::Request& req, httplib::Response& res) {

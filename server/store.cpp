@@ -63,6 +63,13 @@ constexpr const char* kSchema = R"sql(
     id TEXT PRIMARY KEY, session TEXT NOT NULL, steps INTEGER NOT NULL, start_step INTEGER NOT NULL,
     state TEXT NOT NULL, done INTEGER NOT NULL, error TEXT NOT NULL);
   CREATE TABLE IF NOT EXISTS counters (kind TEXT PRIMARY KEY, next INTEGER NOT NULL);
+  -- Research views (issue 15): a session's rule set each time its structure changed, and per
+  -- experiment run the rules each setting ended with and the run's curves.
+  CREATE TABLE IF NOT EXISTS rule_versions (
+    session TEXT NOT NULL REFERENCES sessions(id), step INTEGER NOT NULL, rules TEXT NOT NULL,
+    PRIMARY KEY (session, step));
+  CREATE TABLE IF NOT EXISTS experiment_runs (
+    experiment TEXT NOT NULL, run INTEGER NOT NULL, body TEXT NOT NULL, PRIMARY KEY (experiment, run));
   -- Databases written before the counters existed: continue after the highest id stored.
   INSERT OR IGNORE INTO counters SELECT 'session', COALESCE(MAX(CAST(SUBSTR(id, 2) AS INTEGER)), 0) + 1 FROM sessions;
   INSERT OR IGNORE INTO counters
@@ -149,6 +156,7 @@ Status Store::DeleteSession(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
   return Transaction("delete session", [&] {
     for (const char* sql : {"DELETE FROM steps WHERE session = ?", "DELETE FROM snapshots WHERE session = ?",
+                            "DELETE FROM rule_versions WHERE session = ?",
                             "UPDATE sessions SET deleted = 1 WHERE id = ?"}) {
       Statement st(db_, sql);
       if (!st.ok() || st.Bind(1, id).Step() != SQLITE_DONE) return false;
@@ -289,9 +297,64 @@ Result<std::vector<StoredExperiment>> Store::Experiments() {
 
 Status Store::DeleteExperiment(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement st(db_, "DELETE FROM experiments WHERE id = ?");
-  if (!st.ok() || st.Bind(1, id).Step() != SQLITE_DONE) return DbError(db_, "delete experiment");
+  return Transaction("delete experiment", [&] {
+    for (const char* sql : {"DELETE FROM experiment_runs WHERE experiment = ?", "DELETE FROM experiments WHERE id = ?"}) {
+      Statement st(db_, sql);
+      if (!st.ok() || st.Bind(1, id).Step() != SQLITE_DONE) return false;
+    }
+    return true;
+  });
+}
+
+// Research views (issue 15).
+
+Status Store::AppendRuleVersion(const std::string& session, int64_t step, const std::string& rules) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement st(db_, "INSERT OR REPLACE INTO rule_versions (session, step, rules) VALUES (?, ?, ?)");
+  if (!st.ok() || st.Bind(1, session).Bind(2, step).Bind(3, rules).Step() != SQLITE_DONE) {
+    return DbError(db_, "append rule version");
+  }
   return Status::Ok();
+}
+
+Result<RuleVersionPage> Store::RuleVersions(const std::string& session, int64_t offset, int64_t limit) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  RuleVersionPage page;
+  {
+    Statement st(db_, "SELECT COUNT(*) FROM rule_versions WHERE session = ?");
+    if (!st.ok() || st.Bind(1, session).Step() != SQLITE_ROW) return DbError(db_, "count rule versions");
+    page.total = st.Int(0);
+  }
+  Statement st(db_, "SELECT step, rules FROM rule_versions WHERE session = ? ORDER BY step LIMIT ? OFFSET ?");
+  if (!st.ok()) return DbError(db_, "read rule versions");
+  st.Bind(1, session).Bind(2, limit).Bind(3, offset);
+  int rc;
+  while ((rc = st.Step()) == SQLITE_ROW) page.versions.push_back({st.Int(0), st.Text(1)});
+  if (rc != SQLITE_DONE) return DbError(db_, "read rule versions");
+  return page;
+}
+
+Status Store::SaveExperimentRuns(const std::string& experiment, const std::vector<std::pair<int, std::string>>& runs) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Transaction("save experiment runs", [&] {
+    for (const auto& [run, body] : runs) {
+      Statement st(db_, "INSERT OR REPLACE INTO experiment_runs (experiment, run, body) VALUES (?, ?, ?)");
+      if (!st.ok() || st.Bind(1, experiment).Bind(2, static_cast<int64_t>(run)).Bind(3, body).Step() != SQLITE_DONE) {
+        return false;
+      }
+    }
+    return true;
+  });
+}
+
+Result<std::optional<std::string>> Store::ExperimentRun(const std::string& experiment, int run) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement st(db_, "SELECT body FROM experiment_runs WHERE experiment = ? AND run = ?");
+  if (!st.ok()) return DbError(db_, "read experiment run");
+  const int rc = st.Bind(1, experiment).Bind(2, static_cast<int64_t>(run)).Step();
+  if (rc == SQLITE_DONE) return std::optional<std::string>();
+  if (rc != SQLITE_ROW) return DbError(db_, "read experiment run");
+  return std::optional<std::string>(st.Text(0));
 }
 
 }  // namespace rulelab::server

@@ -23,6 +23,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/result.h"
@@ -65,6 +66,17 @@ struct StoredExperiment {
   double created = 0;
 };
 
+// A session's rule set as it was from `step` on (issue 15): stored each time its structure
+// changed (a rule added, removed or altered; probabilities alone do not count).
+struct StoredRuleVersion {
+  int64_t step = 0;
+  std::string rules;           // JSON: api::ToJson(vocabulary, RuleSet)
+};
+struct RuleVersionPage {
+  int64_t total = 0;           // versions stored for the session
+  std::vector<StoredRuleVersion> versions;  // the page asked for, by step
+};
+
 // True for the error of a write refused because the disk (or the database's size limit) is full.
 bool IsStorageFull(const Error& e);
 
@@ -102,7 +114,15 @@ class Store {
   Status CreateExperiment(const StoredExperiment& e, uint64_t n);
   Status SaveExperiment(const StoredExperiment& e);  // replace
   Result<std::vector<StoredExperiment>> Experiments();
-  Status DeleteExperiment(const std::string& id);
+  Status DeleteExperiment(const std::string& id);  // with its runs
+
+  // Research views (issue 15). A rule set version of a session (replacing one at the same step).
+  Status AppendRuleVersion(const std::string& session, int64_t step, const std::string& rules);
+  Result<RuleVersionPage> RuleVersions(const std::string& session, int64_t offset, int64_t limit);
+  // Per run of an experiment, its drill-down (api::ExperimentRunText), in one transaction.
+  Status SaveExperimentRuns(const std::string& experiment, const std::vector<std::pair<int, std::string>>& runs);
+  // Run `run`'s drill-down; nullopt when none is stored.
+  Result<std::optional<std::string>> ExperimentRun(const std::string& experiment, int run);
 
  private:
   explicit Store(sqlite3* db) : db_(db) {}

@@ -76,7 +76,7 @@ Result<HeldOut> MakeHeldOut(const ExperimentSpec& spec, const WorldFactory& make
 // planning records of the run go to `planning`.
 Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFactory& make_world, int run,
                                        const learn::HeldOutMetrics* held_out, const std::atomic<bool>* cancel,
-                                       std::vector<PlanningRecord>& planning) {
+                                       std::vector<PlanningRecord>& planning, std::vector<FinalRules>& final_rules) {
   RULELAB_ASSIGN_OR_RETURN(std::unique_ptr<World> world, make_world());
   std::unique_ptr<PlanningEvaluator> evaluator;
   if (spec.evaluate) {
@@ -109,6 +109,8 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
                          .step = t + 1,
                          .seconds = report->statistics.seconds,
                          .score = report->score,
+                         .log_likelihood = report->log_likelihood,
+                         .penalty = report->penalty,
                          .experiences_seen = report->experiences_seen,
                          .experiences_stored = report->experiences_stored,
                          .rules = report->rules.rules.size()});
@@ -121,6 +123,7 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
         RULELAB_RETURN_IF_ERROR(EvaluateStep(*evaluator, learner.rules(), static_cast<int>(s), run, t + 1, planning));
       }
     }
+    final_rules.push_back({static_cast<int>(s), run, learner.rules()});
   }
   if (evaluator && evaluator->true_rules() && !(cancel && cancel->load())) {
     RULELAB_RETURN_IF_ERROR(EvaluateTrueRules(*evaluator, run, spec.steps, planning));
@@ -140,6 +143,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
   result.spec = spec;
   std::vector<std::vector<StepRecord>> per_run(static_cast<size_t>(spec.runs));
   std::vector<std::vector<PlanningRecord>> planning_per_run(static_cast<size_t>(spec.runs));
+  std::vector<std::vector<FinalRules>> rules_per_run(static_cast<size_t>(spec.runs));
   std::atomic<int> next{0};
   std::mutex error_mutex;
   std::optional<Error> error;
@@ -153,7 +157,8 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         if (error) return;
       }
       std::vector<PlanningRecord> planning;
-      auto records = RunOne(spec, make_world, run, metrics, cancel, planning);
+      std::vector<FinalRules> final_rules;
+      auto records = RunOne(spec, make_world, run, metrics, cancel, planning, final_rules);
       if (!records.ok()) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = records.error();
@@ -161,6 +166,7 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
       }
       per_run[static_cast<size_t>(run)] = std::move(records).value();
       planning_per_run[static_cast<size_t>(run)] = std::move(planning);
+      rules_per_run[static_cast<size_t>(run)] = std::move(final_rules);
       if (progress) {
         const int done = progress->runs_done.fetch_add(1) + 1;
         if (progress->on_run) progress->on_run(done);
@@ -183,6 +189,9 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
     }
   }
   result.planning = OrderPlanningRecords(spec.settings.size(), planning_per_run);
+  for (auto& run : rules_per_run) {
+    for (FinalRules& f : run) result.final_rules.push_back(std::move(f));
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
@@ -191,7 +200,7 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
   const size_t settings = spec.settings.size();
   const size_t steps = static_cast<size_t>(spec.steps);
   struct Acc {
-    double n = 0, sec = 0, sec2 = 0, score = 0, score2 = 0, stored = 0, rules = 0;
+    double n = 0, sec = 0, sec2 = 0, score = 0, score2 = 0, stored = 0, rules = 0, penalty = 0, ll_per = 0;
     double n_ll = 0, ll = 0, n_vd = 0, vd = 0;
   };
   std::vector<std::vector<Acc>> acc(settings, std::vector<Acc>(steps));
@@ -204,6 +213,8 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
     a.score2 += r.score * r.score;
     a.stored += static_cast<double>(r.experiences_stored);
     a.rules += static_cast<double>(r.rules);
+    a.penalty += r.penalty;
+    a.ll_per += r.experiences_seen ? r.log_likelihood / static_cast<double>(r.experiences_seen) : 0.0;
     if (r.held_out_log_likelihood) a.n_ll += 1, a.ll += *r.held_out_log_likelihood;
     if (r.variational_distance) a.n_vd += 1, a.vd += *r.variational_distance;
   }
@@ -224,6 +235,8 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
       p.sd_score = sd(a.score, a.score2, a.n);
       p.mean_stored = a.stored / a.n;
       p.mean_rules = a.rules / a.n;
+      p.mean_penalty = a.penalty / a.n;
+      p.mean_log_likelihood_per_experience = a.ll_per / a.n;
       if (a.n_ll > 0) p.mean_held_out_log_likelihood = a.ll / a.n_ll;
       if (a.n_vd > 0) p.mean_variational_distance = a.vd / a.n_vd;
     }
@@ -231,10 +244,24 @@ std::vector<std::vector<SummaryPoint>> ExperimentResult::Summary() const {
   return out;
 }
 
+std::vector<int> ExperimentResult::CompleteRuns() const {
+  // A run is complete when every setting recorded its last step (records run 1..steps per
+  // setting, in order, so the last step recorded means all of them were).
+  std::vector<size_t> finished(static_cast<size_t>(spec.runs), 0);
+  for (const StepRecord& r : records) {
+    if (r.step == spec.steps) ++finished[static_cast<size_t>(r.run)];
+  }
+  std::vector<int> out;
+  for (size_t run = 0; run < finished.size(); ++run) {
+    if (finished[run] == spec.settings.size()) out.push_back(static_cast<int>(run));
+  }
+  return out;
+}
+
 std::string StepsCsv(const ExperimentResult& r) {
   std::string out =
       "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,held_out_log_likelihood,"
-      "variational_distance\n";
+      "variational_distance,log_likelihood,penalty\n";
   char buf[320];
   auto optional = [](const std::optional<double>& x) {
     char b[32] = "";
@@ -242,10 +269,11 @@ std::string StepsCsv(const ExperimentResult& r) {
     return std::string(b);
   };
   for (const StepRecord& s : r.records) {
-    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.9g,%.17g,%llu,%zu,%zu,%s,%s\n",
+    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.9g,%.17g,%llu,%zu,%zu,%s,%s,%.17g,%.17g\n",
                   r.spec.settings[static_cast<size_t>(s.setting)].c_str(), s.run, s.step, s.seconds, s.score,
                   static_cast<unsigned long long>(s.experiences_seen), s.experiences_stored, s.rules,
-                  optional(s.held_out_log_likelihood).c_str(), optional(s.variational_distance).c_str());
+                  optional(s.held_out_log_likelihood).c_str(), optional(s.variational_distance).c_str(), s.log_likelihood,
+                  s.penalty);
     out += buf;
   }
   return out;

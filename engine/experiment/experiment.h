@@ -49,6 +49,8 @@ struct StepRecord {
   int step = 0;         // 1-based: experiences seen
   double seconds = 0;   // learning time of this step
   double score = 0;
+  double log_likelihood = 0;  // the score's parts: score = log_likelihood - penalty
+  double penalty = 0;
   uint64_t experiences_seen = 0;
   size_t experiences_stored = 0;
   size_t rules = 0;     // without the default rule
@@ -62,16 +64,31 @@ struct SummaryPoint {
   double mean_seconds = 0, sd_seconds = 0;
   double mean_score = 0, sd_score = 0;
   double mean_stored = 0, mean_rules = 0;
+  // The score's parts: the mean penalty, and the log-likelihood per experience seen (the sum
+  // falls as experiences accumulate; the mean per experience is comparable across steps).
+  double mean_penalty = 0, mean_log_likelihood_per_experience = 0;
   // Over the runs that measured them at this step (none: unset).
   std::optional<double> mean_held_out_log_likelihood, mean_variational_distance;
+};
+
+// The rules one setting ended a run with (after its last step; a run cut short by a cancel
+// has none for the settings it did not finish).
+struct FinalRules {
+  int setting = 0;
+  int run = 0;
+  RuleSet rules;
 };
 
 struct ExperimentResult {
   ExperimentSpec spec;
   std::vector<StepRecord> records;  // ordered by setting, run, step
+  std::vector<FinalRules> final_rules;  // ordered by run, setting
   std::vector<PlanningRecord> planning;  // with `evaluate`: by setting (the true rules last), run, step
   bool cancelled = false;
   double seconds = 0;               // wall time of the whole experiment
+
+  // Runs with every setting's every step recorded (all of them unless cancelled).
+  std::vector<int> CompleteRuns() const;
 
   // summary[setting][step - 1]
   std::vector<std::vector<SummaryPoint>> Summary() const;
@@ -99,7 +116,8 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
                                        ExperimentProgress* progress);
 
 // steps.csv: setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,
-//            held_out_log_likelihood,variational_distance (the last two empty where not measured)
+//            held_out_log_likelihood,variational_distance (these two empty where not measured),
+//            log_likelihood,penalty (the score's parts: score = log_likelihood - penalty)
 std::string StepsCsv(const ExperimentResult& r);
 
 }  // namespace rulelab

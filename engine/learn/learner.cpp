@@ -106,6 +106,16 @@ void Learner::Impl::Report() {
   }
   hypothesis.ToRuleSet(store.data(), report.rules);
   report.score = hypothesis.Score(store.data(), parameters.score);
+  int penalty = 0;
+  report.covered.clear();
+  for (const EvaluationPtr& r : hypothesis.rules()) {
+    penalty += r->penalty;
+    double weight = 0;
+    for (const auto& c : r->covered) weight += store.data().weight(c.index);
+    report.covered.push_back(weight);
+  }
+  report.penalty = parameters.score.alpha * penalty;
+  report.log_likelihood = report.score + report.penalty;
   report.experiences_seen = seen;
   report.experiences_stored = store.size();
   report.statistics = statistics;

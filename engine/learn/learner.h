@@ -51,6 +51,14 @@ struct LearnReport {
   // before the call has the same action, context and outcome changes (probabilities aside).
   std::vector<int> changed_rules;
   double score = 0;  // of `rules` on the stored experiences (with weights: on all seen)
+  // The score's two parts (score.h): score = log_likelihood - penalty. The log-likelihood is a
+  // sum over the experiences seen, so it falls as they accumulate; divided by
+  // experiences_seen it is the mean per experience, comparable across steps.
+  double log_likelihood = 0;
+  double penalty = 0;  // α · Σ PEN(r)
+  // Per rule of `rules`: the experiences seen that it covers (duplicates counted with their
+  // weight; rules that overlap each count the shared ones). The default rule is not listed.
+  std::vector<double> covered;
   uint64_t experiences_seen = 0;   // before reduction
   size_t experiences_stored = 0;   // after reduction
   LearnStatistics statistics;      // of the call

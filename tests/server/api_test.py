@@ -530,8 +530,8 @@ class ExperimentTest(ServerTest):
         status, _, csv = self.server.request("GET", f"/api/v1/experiments/{eid}?format=csv")
         lines = csv.decode().strip().splitlines()
         self.assertEqual(lines[0], "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,"
-                                   "held_out_log_likelihood,variational_distance")
-        self.assertTrue(lines[1].endswith(",,"), lines[1])  # no held-out metrics unless asked for
+                                   "held_out_log_likelihood,variational_distance,log_likelihood,penalty")
+        self.assertEqual(lines[1].split(",")[8:10], ["", ""], lines[1])  # no held-out metrics unless asked for
         self.assertNotIn("mean_variational_distance", summary["summary"]["batch"][-1])
         self.assertEqual(len(lines), 1 + 6 * 2 * 10)
         _, listing = self.server.json("GET", "/api/v1/experiments", expect=200)

@@ -104,10 +104,19 @@ TEST(Experiment, HeldOutMetricsOnTheirStepsAreThoseOfTheLearnedRules) {
   }
   // The CSV carries them, empty where not measured.
   const std::string csv = StepsCsv(result);
-  EXPECT_NE(csv.find(",held_out_log_likelihood,variational_distance\n"), std::string::npos);
+  EXPECT_NE(csv.find(",held_out_log_likelihood,variational_distance,log_likelihood,penalty\n"), std::string::npos);
   EXPECT_NE(csv.find("batch,0,1,"), std::string::npos);
   const size_t first = csv.find("batch,0,1,");
-  EXPECT_EQ(csv.substr(csv.find('\n', first) - 2, 2), ",,") << csv.substr(first, 120);
+  // Columns 9 and 10 (the held-out metrics) are empty on a step that did not measure them.
+  std::vector<std::string> fields;
+  std::string line = csv.substr(first, csv.find('\n', first) - first);
+  for (size_t at = 0, comma; (comma = line.find(',', at)), true; at = comma + 1) {
+    fields.push_back(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+  }
+  ASSERT_EQ(fields.size(), 12u) << line;
+  EXPECT_EQ(fields[8], "") << line;
+  EXPECT_EQ(fields[9], "") << line;
   // The summary's means on the measured steps only.
   const auto summary = result.Summary();
   EXPECT_FALSE(summary[0][0].mean_variational_distance.has_value());

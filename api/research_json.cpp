@@ -1,0 +1,30 @@
+#include "api/research_json.h"
+
+namespace rulelab::api {
+
+std::string RuleHistoryBody(int64_t total, long long offset, long long limit, const std::vector<RuleVersionText>& page) {
+  std::string body = Json({{"total", total}, {"offset", offset}, {"limit", limit}}).dump();
+  body.pop_back();  // the closing brace: "versions" follows ("limit" < "offset" < "total" < "versions")
+  body += ",\"versions\":[";
+  for (size_t i = 0; i < page.size(); ++i) {
+    body += (i ? ",{\"step\":" : "{\"step\":") + std::to_string(page[i].step) + ",\"rule_set\":";
+    body += page[i].rule_set.empty() ? "null" : page[i].rule_set;
+    body += '}';
+  }
+  return body + "]}";
+}
+
+std::string CoveredExperiencesBody(int rule, int64_t step, size_t total, long long offset, long long limit,
+                                   const Vocabulary& v, const std::vector<std::pair<size_t, Experience>>& page) {
+  Json list = Json::array();
+  for (const auto& [index, e] : page) list.push_back({{"index", index}, {"experience", ToJson(v, e)}});
+  return Json({{"rule", rule},
+               {"step", step},
+               {"total", total},
+               {"offset", offset},
+               {"limit", limit},
+               {"experiences", std::move(list)}})
+      .dump();
+}
+
+}  // namespace rulelab::api

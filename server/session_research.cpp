@@ -1,0 +1,91 @@
+// A session's research views (issue 15): held-out metrics every few steps, the rule set's
+// versions, and the experiences a rule covers. See session.h.
+#include <algorithm>
+
+#include "api/json_mapping.h"
+#include "engine/learn/metrics.h"
+#include "engine/logic/coverage.h"
+#include "engine/world/held_out.h"
+#include "engine/world/rules_world.h"
+#include "server/session.h"
+
+namespace rulelab::server {
+
+// The held-out experiences and their judge; the world they came from is kept because the
+// metrics refer to its vocabulary and, in a rules world, ask it for the truth.
+struct Session::HeldOutJudge {
+  std::unique_ptr<World> world;
+  std::optional<learn::HeldOutMetrics> metrics;
+};
+
+void Session::MeasureHeldOut(HistoryRecord& r, const RuleSet& rules) {
+  if (!factory_ || held_out_failed_ || r.step % kHeldOutEvery != 0) return;
+  if (!held_out_) {
+    // Sampled once, at the first step that measures: from the session's seed alone, so a
+    // restored session (which rebuilds it here too) measures with the same set.
+    const bool desk = request_.world.kind == api::WorldKind::kDesk;
+    auto sampled = SampleHeldOut(factory_, desk ? kDeskHeldOutTrajectories : kHeldOutTrajectories,
+                                 desk ? kDeskHeldOutSteps : kHeldOutSteps, request_.seed);
+    auto world = sampled.ok() ? factory_() : Result<std::unique_ptr<World>>(sampled.error());
+    if (!world.ok()) {
+      held_out_failed_ = true;  // the world made the session; were it to fail now, no metrics
+      return;
+    }
+    auto judge = std::make_shared<HeldOutJudge>();
+    judge->world = std::move(world).value();
+    learn::TrueDistribution truth;
+    if (const auto* rw = dynamic_cast<const RulesWorld*>(judge->world.get())) {
+      truth = [rw](const State& pre, const GroundAtom& action) { return rw->Distribution(pre, action); };
+    }
+    auto metrics = learn::HeldOutMetrics::Make(judge->world->vocabulary(), sampled.value(), truth, request_.learner.score);
+    if (!metrics.ok()) {
+      held_out_failed_ = true;
+      return;
+    }
+    judge->metrics = std::move(metrics).value();
+    held_out_ = std::move(judge);
+  }
+  const learn::LearningMetrics m = held_out_->metrics->Evaluate(rules);
+  r.held_out_log_likelihood = m.held_out_log_likelihood;
+  r.variational_distance = m.variational_distance;
+}
+
+void Session::StoreRuleVersion(const HistoryRecord& r, const RuleSet& rules, size_t rules_before) {
+  // The structure changed when a rule is new (changed_rules) or one went (fewer rules, none new).
+  if (r.changed_rules.empty() && rules.rules.size() == rules_before) return;
+  // A version the store refuses is missing from the history; the step itself is stored.
+  (void)env_.store->AppendRuleVersion(id_, r.step, api::ToJson(*vocabulary_, rules).dump());
+}
+
+Result<RuleVersionPage> Session::RuleVersions(int64_t offset, int64_t limit) const {
+  return env_.store->RuleVersions(id_, offset, limit);
+}
+
+Result<Session::CoveredExperiences> Session::ExperiencesCoveredBy(int rule, size_t offset, size_t limit) const {
+  const PublishedRules published = RulesWithStep();
+  if (rule < 0 || static_cast<size_t>(rule) >= published.rules.rules.size()) {
+    return Error::InvalidArgument(
+        "rule: no rule " + std::to_string(rule) + " (the rule set has " + std::to_string(published.rules.rules.size()) +
+            " rules, numbered from 0)",
+        "rule");
+  }
+  const ContextMatcher matcher(published.rules.rules[static_cast<size_t>(rule)]);
+  CoveredExperiences out;
+  out.step = published.step;
+  // The experiences the published rules were learned from: those up to their step.
+  const size_t n = std::min(NumExperiences(), static_cast<size_t>(published.step));
+  constexpr size_t kChunk = 1024;
+  for (size_t from = 0; from < n; from += kChunk) {
+    const std::vector<Experience> chunk = Experiences(from, std::min(kChunk, n - from));
+    for (size_t k = 0; k < chunk.size(); ++k) {
+      auto prepared = Prepare(*vocabulary_, chunk[k]);
+      Binding b;
+      if (!prepared.ok() || !matcher.Covers(prepared.value().pre, prepared.value().action, &b)) continue;
+      if (out.total >= offset && out.experiences.size() < limit) out.experiences.emplace_back(from + k, chunk[k]);
+      ++out.total;
+    }
+  }
+  return out;
+}
+
+}  // namespace rulelab::server
