@@ -105,3 +105,13 @@ export function download(filename, text, type = 'text/plain') {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
+
+// An error as the page shows it: the server's message, which names the field already
+// ("runs: an integer in [1, 200]"); the field is prefixed only to a message that lacks it.
+export function errorText(err) {
+  const message = err?.message || String(err);
+  if (err instanceof ApiError && err.field && !message.startsWith(`${err.field}:`) && !message.startsWith(`${err.field} `)) {
+    return `${err.field}: ${message}`;
+  }
+  return message;
+}

@@ -4,7 +4,9 @@ import { api, ApiError, download, snapshot, subscribe } from './api.js';
 import { lineChart, PALETTE } from './charts.js';
 import { h, clear, fmt } from './dom.js';
 import { planningPanel } from './planning.js';
-import { defaultCard, ruleCard } from './rules.js';
+import { defaultCard, notationLegend, ruleCard } from './rules.js';
+import { numbersPanel } from './numbers.js';
+import { coveredExperiencesDialog, ruleHistoryPanel } from './rulehistory.js';
 
 const PICTURE = { width: 640, height: 480 };
 
@@ -43,6 +45,10 @@ export function renderSession(view, id) {
 
   // Rules and charts.
   const rulesBox = h('section', { class: 'rules', 'aria-label': 'Learned rules', 'aria-live': 'polite' });
+  // The figures of the last step, explained; the rule set's history; the experiences a rule covers.
+  const numbers = numbersPanel();
+  const ruleHistory = ruleHistoryPanel(id);
+  const covered = coveredExperiencesDialog(id);
   const chartBox = h('section', { class: 'charts', 'aria-label': 'Charts' });
   const charts = {};
   const downloads = h('section', { class: 'downloads' }, h('h2', {}, 'Download'),
@@ -59,7 +65,8 @@ export function renderSession(view, id) {
   view.append(h('div', { class: 'session-view' },
     h('div', { class: 'heading' }, title, meta, message),
     h('div', { class: 'left' }, picture, stateText, controls),
-    h('div', { class: 'right' }, planning.element, h('h2', {}, 'Rules'), rulesBox),
+    h('div', { class: 'right' }, planning.element, numbers.element, h('h2', {}, 'Rules'), notationLegend(), rulesBox,
+      ruleHistory.element, covered.element),
     chartBox, downloads));
 
   function setMessage(err) {
@@ -95,7 +102,9 @@ export function renderSession(view, id) {
     const changed = new Set(r.changed);
     clear(rulesBox);
     if (!r.rules.length) rulesBox.append(h('p', { class: 'empty' }, 'No rules yet: only the default rule.'));
-    r.rules.forEach((rule, i) => rulesBox.append(ruleCard(rule, i, changed.has(i))));
+    r.rules.forEach((rule, i) => rulesBox.append(ruleCard(rule, i, changed.has(i),
+      { covered: r.covered?.[i], onShowCovered: (index) => covered.show(index) })));
+    if (r.changed.length) ruleHistory.refresh().catch(setMessage);
     rulesBox.append(defaultCard(r.default_rule));
   }
 
@@ -184,6 +193,7 @@ export function renderSession(view, id) {
   async function loadHistory() {
     history = (await api.get(`/api/v1/sessions/${id}/history`)).history;
     drawCharts();
+    numbers.update(history[history.length - 1], history);
     await planning.load(session, history);
   }
 
@@ -197,6 +207,7 @@ export function renderSession(view, id) {
     for (const r of news) byStep.set(r.step, r);
     history = [...byStep.values()].sort((a, b) => a.step - b.step);
     drawCharts();
+    numbers.update(history[history.length - 1], history);
     await planning.load(session, history);
   }
 
@@ -217,6 +228,7 @@ export function renderSession(view, id) {
     if (!history.length || record.step > history[history.length - 1].step) {
       history.push(record);
       drawCharts();
+      numbers.update(record);
     }
     planning.step(record).catch(setMessage);
     if (session && record.step > session.steps) {
