@@ -84,14 +84,15 @@ export function planningPanel(id, world) {
     clear(lastStep);
     if (!r) { lastStep.append(h('p', { class: 'empty' }, 'No step yet.')); return; }
     const surprise = r.surprise ? h('span', { class: 'surprise', title: 'not the most likely outcome' }, 'surprise') : null;
-    lastStep.append(
+    // append() writes null as the text "null": only the parts that exist.
+    lastStep.append(...[
       h('p', {}, h('strong', {}, `Step ${r.step}: ${r.action}`), ` (${r.decision})`, surprise),
       h('dl', { class: 'prediction' },
         h('dt', {}, 'predicted'), h('dd', {}, `${r.predicted.changes.join(' ') || 'no change'} (P ${fmt(r.predicted.probability, 2)})`),
         h('dt', {}, 'happened'), h('dd', {}, `${r.outcome.join(' ') || 'no change'} (P ${fmt(r.outcome_probability, 2)})`)),
       r.plan?.length ? h('p', { class: 'meta' }, `The plan it followed (value ${fmt(r.plan_value, 3)}):`) : null,
       planList(r.plan ?? [], 'The plan of the last step'),
-      r.reason ? h('p', { class: 'meta' }, `Planner: ${r.reason}`) : null);
+      r.reason ? h('p', { class: 'meta' }, `Planner: ${r.reason}`) : null].filter(Boolean));
     clear(recent).append(...history.slice(-RECENT).reverse().map((s) => h('li', { class: s.surprise ? 'surprised' : '' },
       h('span', { class: 'step' }, String(s.step)), h('span', { class: 'action' }, s.action),
       h('span', { class: 'meta' }, `${s.decision} · P ${fmt(s.outcome_probability, 2)}`),
