@@ -218,11 +218,89 @@ paths:
                     description: Each rule in the thesis's notation.
                     type: array
                     items: {type: string}
+                  covered:
+                    description: Per rule, the experiences seen that it covers (its action and context match; duplicates counted with their weight).
+                    type: array
+                    items: {type: number, minimum: 0}
             text/plain:
               schema: {type: string}
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
         "422": {$ref: "#/components/responses/Unprocessable"}
+  /api/v1/sessions/{id}/rules/history:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
+      - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
+    get:
+      summary: The rule set's history.
+      description: >-
+        A version of the rule set each time its structure changed (a rule added, removed or
+        altered; probabilities alone do not count), by step: the rules from `step` on until the
+        next version's step. 400 naming `offset` or `limit` when out of range.
+      responses:
+        "200":
+          description: A page of versions.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [total, offset, limit, versions]
+                properties:
+                  total: {type: integer, minimum: 0}
+                  offset: {type: integer}
+                  limit: {type: integer}
+                  versions:
+                    type: array
+                    items:
+                      type: object
+                      required: [step, rule_set]
+                      properties:
+                        step: {type: integer, minimum: 1}
+                        rule_set:
+                          type: object
+                          required: [rules, default_rule]
+                          properties:
+                            rules: {type: array, items: {$ref: "#/components/schemas/Rule"}}
+                            default_rule: {$ref: "#/components/schemas/DefaultRule"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/sessions/{id}/rules/{rule}/experiences:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: rule, in: path, required: true, description: "the rule's index in the current rule set, from 0", schema: {type: integer, minimum: 0}}
+      - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
+      - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 20}}
+    get:
+      summary: The experiences a rule covers.
+      description: >-
+        The session's experiences (0-based `index`; step index + 1) that rule `rule` of the
+        current rules covers (its action and context match), a page at a time, with how many it
+        covers in all. 400 naming `rule` for a rule the set does not have, or `offset`/`limit`.
+      responses:
+        "200":
+          description: A page of covered experiences.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [rule, step, total, offset, limit, experiences]
+                properties:
+                  rule: {type: integer}
+                  step: {type: integer, description: "the step of the rules the coverage is of"}
+                  total: {type: integer, minimum: 0}
+                  offset: {type: integer}
+                  limit: {type: integer}
+                  experiences:
+                    type: array
+                    items:
+                      type: object
+                      required: [index, experience]
+                      properties:
+                        index: {type: integer, minimum: 0}
+                        experience: {$ref: "#/components/schemas/Experience"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
   /api/v1/sessions/{id}/history:
     parameters:
       - {$ref: "#/components/parameters/Id"}
@@ -576,6 +654,58 @@ paths:
             text/event-stream:
               schema: {type: string}
         "404": {$ref: "#/components/responses/NotFound"}
+  /api/v1/experiments/{id}/runs/{run}:
+    parameters:
+      - {$ref: "#/components/parameters/Id"}
+      - {name: run, in: path, required: true, schema: {type: integer, minimum: 0}}
+    get:
+      summary: One run of an experiment.
+      description: >-
+        Its curves per setting and the rules each setting ended the run with (null for a setting
+        a cancel cut short). 400 naming `run` outside [0, runs); 409 while the experiment runs, or
+        for a run it has none of (stored before drill-downs, or skipped by a cancel).
+      responses:
+        "200":
+          description: The run.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [experiment, run, settings]
+                properties:
+                  experiment: {type: string}
+                  run: {type: integer, minimum: 0}
+                  settings:
+                    type: object
+                    additionalProperties:
+                      type: object
+                      required: [rules, curve]
+                      properties:
+                        rules:
+                          type: object
+                          nullable: true
+                          required: [rules, default_rule]
+                          properties:
+                            rules: {type: array, items: {$ref: "#/components/schemas/Rule"}}
+                            default_rule: {$ref: "#/components/schemas/DefaultRule"}
+                        curve:
+                          type: array
+                          items:
+                            type: object
+                            required: [step, seconds, score, log_likelihood, penalty, experiences_stored, rules]
+                            properties:
+                              step: {type: integer, minimum: 1}
+                              seconds: {type: number, minimum: 0}
+                              score: {type: number, nullable: true}
+                              log_likelihood: {type: number, nullable: true}
+                              penalty: {type: number, minimum: 0}
+                              experiences_stored: {type: integer}
+                              rules: {type: integer}
+                              held_out_log_likelihood: {type: number, nullable: true}
+                              variational_distance: {type: number, minimum: 0, maximum: 1}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
 components:
   parameters:
     Id:
@@ -798,6 +928,17 @@ components:
         experiences_seen: {type: integer, minimum: 1}
         experiences_stored: {type: integer, minimum: 1}
         rules: {type: integer, minimum: 0}
+        log_likelihood: {type: number, nullable: true, description: "the score's log-likelihood: a sum over the experiences seen, so it falls as they accumulate"}
+        penalty: {type: number, minimum: 0, description: "α · the rules' literals; score = log_likelihood − penalty"}
+        mean_log_likelihood: {type: number, nullable: true, description: "log_likelihood / experiences_seen: comparable across steps"}
+        held_out_log_likelihood:
+          type: number
+          nullable: true
+          description: >-
+            Every 10th step of a session with a world: the mean log-likelihood per experience of
+            the session's held-out set (separate random trajectories sampled once from its world
+            with its seed: 20 × 25 steps, in the desk world 3 × 10).
+        variational_distance: {type: number, minimum: 0, maximum: 1, description: "as held_out_log_likelihood, in rules worlds only: the mean distance to the true next-state distribution"}
         changed_rules: {type: array, items: {type: integer, minimum: 0}}
         state_changed: {type: boolean}
         policy: {type: string, enum: [random, plan, data]}
@@ -987,6 +1128,36 @@ components:
         seed: {type: integer}
         seconds: {type: number}
         cancelled: {type: boolean}
+        complete_runs: {type: integer, minimum: 0, description: "runs with every step of every setting; fewer than runs when cancelled (the summary is then partial)"}
+        comparison:
+          type: object
+          description: >-
+            Per metric (score, held_out_log_likelihood, variational_distance, seconds) that some run
+            measured: each setting's mean over runs at the last step (seconds: per step over the
+            run), the best setting, and the paired difference of every setting against every
+            baseline (setting − baseline, per run on the same trajectory) with its 95 % paired t
+            interval (low, high; with two runs or more).
+          additionalProperties:
+            type: object
+            required: [higher_is_better, best, runs, mean, paired]
+            properties:
+              higher_is_better: {type: boolean}
+              best: {type: string}
+              runs: {type: integer}
+              mean: {type: object, additionalProperties: {type: number, nullable: true}}
+              paired:
+                type: object
+                additionalProperties:
+                  type: object
+                  additionalProperties:
+                    type: object
+                    required: [runs, mean, sd]
+                    properties:
+                      runs: {type: integer}
+                      mean: {type: number, nullable: true}
+                      sd: {type: number, nullable: true}
+                      low: {type: number, nullable: true}
+                      high: {type: number, nullable: true}
         summary:
           type: object
           additionalProperties:
@@ -1002,6 +1173,8 @@ components:
                 sd_score: {type: number, nullable: true}
                 mean_experiences_stored: {type: number}
                 mean_rules: {type: number}
+                mean_penalty: {type: number, nullable: true}
+                mean_log_likelihood_per_experience: {type: number, nullable: true, description: "mean over runs of log-likelihood / experiences seen"}
                 mean_held_out_log_likelihood:
                   type: number
                   nullable: true

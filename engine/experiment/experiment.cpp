@@ -164,10 +164,12 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         if (!error) error = records.error();
         return;
       }
+      // A run a cancel cut short keeps its records (partial results) but is not "done".
+      const bool complete = records.value().size() == spec.settings.size() * static_cast<size_t>(spec.steps);
       per_run[static_cast<size_t>(run)] = std::move(records).value();
       planning_per_run[static_cast<size_t>(run)] = std::move(planning);
       rules_per_run[static_cast<size_t>(run)] = std::move(final_rules);
-      if (progress) {
+      if (progress && complete) {
         const int done = progress->runs_done.fetch_add(1) + 1;
         if (progress->on_run) progress->on_run(done);
       }

@@ -95,9 +95,9 @@ struct ExperimentResult {
 };
 
 struct ExperimentProgress {
-  std::atomic<int> runs_done{0};
+  std::atomic<int> runs_done{0};  // complete runs (a run a cancel cut short does not count)
   std::atomic<bool> cancel{false};  // set to stop early; the result is then partial
-  // Called after each run, from the thread that ran it, with the runs done so far.
+  // Called after each complete run, from the thread that ran it, with the runs done so far.
   std::function<void(int)> on_run;
 };
 

@@ -29,3 +29,12 @@ add_test(NAME server.planning
 set_tests_properties(server.planning PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 600)
+
+# The research views (issue 15): score parts, held-out metrics, coverage, rule history, paired
+# comparison, run drill-downs, partial results.
+add_test(NAME server.research
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/research_test.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server.research PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 300)
