@@ -16,12 +16,23 @@ namespace {
 
 // The history as CSV (a spreadsheet's view of it; text the server writes, no JSON).
 std::string HistoryCsv(const std::vector<HistoryRecord>& history) {
-  std::string csv = "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules\n";
-  char buf[256];
+  // The score's parts and the held-out metrics after the original columns (empty where a step
+  // did not measure them).
+  std::string csv =
+      "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules,log_likelihood,penalty,"
+      "held_out_log_likelihood,variational_distance\n";
+  char buf[384];
+  auto optional = [](const std::optional<double>& x) {
+    char b[32] = "";
+    if (x) std::snprintf(b, sizeof b, "%.17g", *x);
+    return std::string(b);
+  };
   for (const auto& r : history) {
-    std::snprintf(buf, sizeof buf, "%lld,%s,%.6f,%.6f,%.17g,%llu,%zu,%zu\n", static_cast<long long>(r.step),
-                  r.action.c_str(), 1e3 * r.learn_seconds, 1e3 * r.step_seconds, r.score,
-                  static_cast<unsigned long long>(r.experiences_seen), r.experiences_stored, r.rules);
+    std::snprintf(buf, sizeof buf, "%lld,%s,%.6f,%.6f,%.17g,%llu,%zu,%zu,%.17g,%.17g,%s,%s\n",
+                  static_cast<long long>(r.step), r.action.c_str(), 1e3 * r.learn_seconds, 1e3 * r.step_seconds,
+                  r.score, static_cast<unsigned long long>(r.experiences_seen), r.experiences_stored, r.rules,
+                  r.log_likelihood, r.penalty, optional(r.held_out_log_likelihood).c_str(),
+                  optional(r.variational_distance).c_str());
     csv += buf;
   }
   return csv;

@@ -106,7 +106,18 @@ TEST(HistoryRecordTest, PlanningMembersRoundTripAndOldRecordsRead) {
   r.plan_value = 0.4;
   r.reward = 1;
   r.goal_reached = true;
+  r.score = -12.5;
+  r.log_likelihood = -10;
+  r.penalty = 2.5;
+  r.experiences_seen = 4;
+  r.held_out_log_likelihood = -0.75;
+  r.variational_distance = 0.125;
   ASSERT_OK_AND_ASSIGN(HistoryRecord back, HistoryRecordFromText(HistoryRecordText(r)));
+  EXPECT_EQ(back.log_likelihood, -10);
+  EXPECT_EQ(back.penalty, 2.5);
+  EXPECT_EQ(back.held_out_log_likelihood, -0.75);
+  EXPECT_EQ(back.variational_distance, 0.125);
+  EXPECT_EQ(ToJson(r)["mean_log_likelihood"], -2.5);  // per experience seen
   EXPECT_EQ(HistoryRecordText(back), HistoryRecordText(r));
   EXPECT_EQ(back.plan, r.plan);
   // A record stored before planning existed reads back as a random step.
@@ -115,6 +126,8 @@ TEST(HistoryRecordTest, PlanningMembersRoundTripAndOldRecordsRead) {
       R"j("experiences_stored":1,"rules":0,"changed_rules":[],"state_changed":false})j"));
   EXPECT_EQ(old.decision, "random");
   EXPECT_EQ(old.episode, -1);
+  EXPECT_FALSE(old.held_out_log_likelihood.has_value());  // nor the score's parts (stored before them)
+  EXPECT_FALSE(ToJson(old).contains("held_out_log_likelihood"));
   EXPECT_FALSE(HistoryRecordFromText(R"({"step":1})").ok());
 }
 

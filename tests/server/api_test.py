@@ -174,7 +174,8 @@ class SessionTest(ServerTest):
         self.assertIn("noise", json.loads(body)["error"]["message"])
         status, _, csv = self.server.request("GET", f"/api/v1/sessions/{sid}/history?format=csv")
         lines = csv.decode().strip().splitlines()
-        self.assertEqual(lines[0], "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules")
+        self.assertEqual(lines[0], "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules,"
+                                   "log_likelihood,penalty,held_out_log_likelihood,variational_distance")
         self.assertEqual(len(lines), 21)
         _, page = self.server.json("GET", f"/api/v1/sessions/{sid}/experiences?offset=5&limit=10", expect=200)
         CONTRACT.validate("GET", "/api/v1/sessions/{id}/experiences", 200, page)

@@ -79,10 +79,14 @@ test('the paired comparison: intervals shown, the best setting marked, the basel
   await panel.waitFor();
   // Held-out log-likelihood first (it was measured), against batch.
   assert.equal(await panel.locator('[data-control=metric]').inputValue(), 'held_out_log_likelihood');
-  const best = c.held_out_log_likelihood.best;
-  assert.equal(await panel.locator('tr.best').count(), 1);
-  assert.equal(await panel.locator('tr.best').getAttribute('data-setting'), best);
-  assert.match(await panel.locator('tr.best th').textContent(), /★ best/);
+  // The best mean is marked, with every setting tied with it, and no other.
+  const means = c.held_out_log_likelihood.mean;
+  const bestMean = means[c.held_out_log_likelihood.best];
+  const marked = await panel.locator('tr.best').evaluateAll((rows) => rows.map((r) => r.dataset.setting));
+  assert.deepEqual(marked.sort(), Object.keys(means).filter((s) => means[s] === bestMean).sort());
+  assert.ok(marked.includes(c.held_out_log_likelihood.best));
+  assert.match(await panel.locator('tr.best th').first().textContent(), /★ best/);
+  assert.equal(await panel.locator('tr:not(.best) .best-mark').count(), 0);
   // Each non-baseline row shows the server's interval, as text and as a bar.
   const d = c.held_out_log_likelihood.paired.batch.incremental;
   assert.ok(d.runs === 4 && d.low <= d.mean && d.mean <= d.high, JSON.stringify(d));
@@ -96,7 +100,7 @@ test('the paired comparison: intervals shown, the best setting marked, the basel
   assert.equal(await panel.locator('tr.baseline').getAttribute('data-setting'), 'incremental');
   const s = c.score.paired.incremental.batch;
   assert.equal(await panel.locator('tr[data-setting="batch"] td.interval').textContent(), `[${s.low.toFixed(4)}, ${s.high.toFixed(4)}]`);
-  assert.equal(await panel.locator('tr.best').getAttribute('data-setting'), c.score.best);
+  assert.ok((await panel.locator('tr.best').evaluateAll((rows) => rows.map((r) => r.dataset.setting))).includes(c.score.best));
   // The variational distance is offered (a rules world) and lower is better there.
   assert.equal(c.variational_distance.higher_is_better, false);
   await panel.locator('[data-control=metric]').selectOption('variational_distance');

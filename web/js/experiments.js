@@ -203,7 +203,7 @@ export function comparisonPanel(summary) {
     h('div', { class: 'row' }, h('label', {}, 'Metric ', metricSelect), h('label', {}, 'Baseline ', baselineSelect)), help, body,
     h('p', { class: 'meta' }, 'Each difference is setting − baseline, measured per run on the same trajectory (same seed), ',
       'with a 95 % paired t interval: mean ± t(0.975, n−1) · sd / √n over the n runs. An interval that excludes 0 is a clear difference. ',
-      '★ marks the best mean.'));
+      '★ marks the best mean (every setting tied with it).'));
   function draw() {
     const m = metricSelect.value;
     const c = summary.comparison[m];
@@ -220,7 +220,8 @@ export function comparisonPanel(summary) {
         th('difference', 'Mean paired difference setting − baseline'), th('95 % interval', 'Paired t interval of the mean difference'),
         th('', 'The interval on a common axis; the line is 0'), th('verdict'))),
       h('tbody', {}, rows.map(({ s, d }) => {
-        const best = s === c.best;
+        // The best mean, and any setting tied with it (batch settings often are: see below).
+        const best = c.mean[s] !== null && c.mean[s] === c.mean[c.best];
         const v = s === base ? 'baseline' : verdict(d, c.higher_is_better);
         const bar = d.low === undefined ? h('span', { class: 'ci none' }, d.runs < 2 ? 'one run' : '')
           : h('span', { class: 'ci', role: 'img', 'aria-label': `interval ${fmt(d.low, 4)} to ${fmt(d.high, 4)}` },

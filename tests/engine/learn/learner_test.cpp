@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/logic/prediction.h"
 #include "engine/world/rules_world.h"
@@ -174,6 +175,52 @@ TEST(Learner, RecoversAKnownModel) {
   ASSERT_OK(learner.Fit(train));
   ASSERT_OK_AND_ASSIGN(double vd, MeanVariationalDistance(*truth.vocabulary, truth.rules, learner.rules(), test));
   EXPECT_LE(vd, 0.03);
+}
+
+}  // namespace
+}  // namespace rulelab::learn
+
+namespace rulelab::learn {
+namespace {
+
+// The report splits the score into log-likelihood and penalty, as the reference scorer does,
+// and counts per rule the experiences it covers (score.h; issue 15).
+TEST(Learner, ReportSplitsTheScoreAndCountsCoverage) {
+  const Data d = Load("desktop/symbols.dat", "desktop/data.dat");
+  Learner learner(d.v, LearnerParameters{});
+  ASSERT_TRUE(learner.Fit(d.experiences).ok());
+  const LearnReport& r = learner.report();
+  auto prepared = PrepareAll(d.v, d.experiences);
+  ASSERT_TRUE(prepared.ok());
+  const RuleSetScore reference = ScoreRuleSet(r.rules, prepared.value(), LearnerParameters{}.score);
+  EXPECT_NEAR(r.log_likelihood, reference.log_likelihood, 1e-6);
+  EXPECT_NEAR(r.penalty, reference.penalty, 1e-12);
+  EXPECT_DOUBLE_EQ(r.score, r.log_likelihood - r.penalty);
+  ASSERT_EQ(r.covered.size(), r.rules.rules.size());
+  ASSERT_GE(r.covered.size(), 2u);
+  // A batch fit's rules are disjoint: each covers what it takes in the reference.
+  for (size_t i = 0; i < r.covered.size(); ++i) EXPECT_EQ(r.covered[i], reference.covered_count[i]) << i;
+}
+
+TEST(Learner, IncrementalReportCountsDuplicatesInCoverage) {
+  const Data d = Load("desktop/symbols.dat", "desktop/data.dat");
+  LearnerParameters p;
+  p.mode = LearningMode::kIncremental;
+  p.reduction = Reduction::kExact;
+  Learner learner(d.v, p);
+  // Every experience twice: the store keeps one of each, weighted 2.
+  for (int round = 0; round < 2; ++round) {
+    for (const Experience& e : d.experiences) ASSERT_TRUE(learner.Update(e).ok());
+  }
+  const LearnReport& r = learner.report();
+  EXPECT_EQ(r.experiences_seen, 2 * d.experiences.size());
+  EXPECT_DOUBLE_EQ(r.score, r.log_likelihood - r.penalty);
+  double covered = 0;
+  for (double c : r.covered) {
+    EXPECT_EQ(std::fmod(c, 2.0), 0.0);  // duplicates counted with their weight
+    covered += c;
+  }
+  EXPECT_GT(covered, 0);
 }
 
 }  // namespace
