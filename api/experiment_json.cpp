@@ -271,28 +271,49 @@ Json SummaryJson(const ExperimentResult& r) {
 
 std::string SummaryText(const ExperimentResult& r) { return SummaryJson(r).dump(); }
 
-std::string ExperimentRunText(const ExperimentResult& r, const Vocabulary& vocabulary, int run) {
-  Json settings = Json::object();
-  for (size_t s = 0; s < r.spec.settings.size(); ++s) {
-    settings[r.spec.settings[s]] = {{"rules", nullptr}, {"curve", Json::array()}};
+std::vector<std::pair<int, std::string>> ExperimentRunTexts(const ExperimentResult& r, const Vocabulary& vocabulary,
+                                                             int begin, int end) {
+  const size_t settings = r.spec.settings.size();
+  // Where each (setting, run) has its records: they are ordered by setting, run, step.
+  std::vector<std::pair<size_t, size_t>> range(settings * static_cast<size_t>(r.spec.runs), {0, 0});
+  for (size_t i = 0; i < r.records.size(); ++i) {
+    const StepRecord& x = r.records[i];
+    if (x.run < begin || x.run >= end) continue;
+    auto& [from, to] = range[static_cast<size_t>(x.setting) * static_cast<size_t>(r.spec.runs) + static_cast<size_t>(x.run)];
+    if (to == 0) from = i;
+    to = i + 1;
   }
-  for (const StepRecord& x : r.records) {
-    if (x.run != run) continue;
-    Json p = {{"step", x.step},
-              {"seconds", x.seconds},
-              {"score", Number(x.score)},
-              {"log_likelihood", Number(x.log_likelihood)},
-              {"penalty", Number(x.penalty)},
-              {"experiences_stored", x.experiences_stored},
-              {"rules", x.rules}};
-    if (x.held_out_log_likelihood) p["held_out_log_likelihood"] = Number(*x.held_out_log_likelihood);
-    if (x.variational_distance) p["variational_distance"] = Number(*x.variational_distance);
-    settings[r.spec.settings[static_cast<size_t>(x.setting)]]["curve"].push_back(std::move(p));
-  }
+  std::vector<const RuleSet*> final_rules(range.size(), nullptr);
   for (const FinalRules& f : r.final_rules) {
-    if (f.run == run) settings[r.spec.settings[static_cast<size_t>(f.setting)]]["rules"] = ToJson(vocabulary, f.rules);
+    final_rules[static_cast<size_t>(f.setting) * static_cast<size_t>(r.spec.runs) + static_cast<size_t>(f.run)] = &f.rules;
   }
-  return Json({{"run", run}, {"settings", std::move(settings)}}).dump();
+  std::vector<std::pair<int, std::string>> out;
+  for (int run = begin; run < end; ++run) {
+    Json by_setting = Json::object();
+    bool any = false;
+    for (size_t s = 0; s < settings; ++s) {
+      const size_t k = s * static_cast<size_t>(r.spec.runs) + static_cast<size_t>(run);
+      Json curve = Json::array();
+      for (size_t i = range[k].first; i < range[k].second; ++i) {
+        const StepRecord& x = r.records[i];
+        Json p = {{"step", x.step},
+                  {"seconds", x.seconds},
+                  {"score", Number(x.score)},
+                  {"log_likelihood", Number(x.log_likelihood)},
+                  {"penalty", Number(x.penalty)},
+                  {"experiences_stored", x.experiences_stored},
+                  {"rules", x.rules}};
+        if (x.held_out_log_likelihood) p["held_out_log_likelihood"] = Number(*x.held_out_log_likelihood);
+        if (x.variational_distance) p["variational_distance"] = Number(*x.variational_distance);
+        curve.push_back(std::move(p));
+      }
+      any = any || !curve.empty();
+      by_setting[r.spec.settings[s]] = {{"rules", final_rules[k] ? ToJson(vocabulary, *final_rules[k]) : Json(nullptr)},
+                                        {"curve", std::move(curve)}};
+    }
+    if (any) out.emplace_back(run, Json({{"run", run}, {"settings", std::move(by_setting)}}).dump());
+  }
+  return out;
 }
 
 std::string ExperimentRunBody(std::string_view stored, const std::string& id) {

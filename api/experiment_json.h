@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "api/json_mapping.h"
@@ -74,7 +75,10 @@ std::string SummaryText(const ExperimentResult& r);
 //             [,"held_out_log_likelihood"][,"variational_distance"]}...]}}}
 // `vocabulary` is the world's (the rules' symbols). A setting a cancel cut short has a shorter
 // curve and null rules.
-std::string ExperimentRunText(const ExperimentResult& r, const Vocabulary& vocabulary, int run);
+// The texts of runs [begin, end) that recorded anything (a run a cancel kept from starting has
+// none), each with its run number; one pass over the records.
+std::vector<std::pair<int, std::string>> ExperimentRunTexts(const ExperimentResult& r, const Vocabulary& vocabulary,
+                                                             int begin, int end);
 std::string ExperimentRunBody(std::string_view stored, const std::string& id);  // {"experiment":id,...stored}
 
 // An experiment as GET /api/v1/experiments/{id} shows it.

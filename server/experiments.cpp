@@ -1,5 +1,6 @@
 #include "server/experiments.h"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -80,12 +81,12 @@ void Experiments::Run(const std::shared_ptr<Experiment>& e) {
   // Each run's drill-down (its curves and the rules each setting ended with), stored before
   // the end is shown, so that a client that sees "done" or "cancelled" finds them. A store
   // that refuses them loses the drill-down, not the results.
+  // Ten runs at a time: a run's text of 1000 steps of six settings is ~1 MB.
   if (auto world = e->world_(); world.ok()) {
-    std::vector<std::pair<int, std::string>> runs;
-    for (int run = 0; run < e->spec_.runs; ++run) {
-      runs.emplace_back(run, api::ExperimentRunText(result.value(), world.value()->vocabulary(), run));
+    for (int begin = 0; begin < e->spec_.runs; begin += 10) {
+      const int end = std::min(e->spec_.runs, begin + 10);
+      (void)store_.SaveExperimentRuns(e->id_, api::ExperimentRunTexts(result.value(), world.value()->vocabulary(), begin, end));
     }
-    (void)store_.SaveExperimentRuns(e->id_, runs);
   }
   // A cancelled experiment keeps what it measured: the summary and CSV of the runs done (and
   // of the steps the cut-short runs reached; the paired comparison uses complete runs only).

@@ -69,6 +69,18 @@ class ResearchTest(unittest.TestCase):
         # The sum falls as experiences accumulate; the per-experience mean need not.
         self.assertLess(history[-1]["log_likelihood"], history[0]["log_likelihood"])
 
+    def test_history_csv_has_the_parts_and_held_out_columns(self):
+        status, _, csv = self.server.request("GET", f"/api/v1/sessions/{self.sid}/history?format=csv")
+        self.assertEqual(status, 200)
+        lines = csv.decode().strip().splitlines()
+        head = lines[0].split(",")
+        self.assertEqual(head[-4:], ["log_likelihood", "penalty", "held_out_log_likelihood", "variational_distance"])
+        rows = [dict(zip(head, line.split(","))) for line in lines[1:]]
+        for row in rows:
+            measured = int(row["step"]) % HELD_OUT_EVERY == 0
+            self.assertEqual(row["held_out_log_likelihood"] != "", measured, row)
+            self.assertAlmostEqual(float(row["score"]), float(row["log_likelihood"]) - float(row["penalty"]), places=9)
+
     def test_held_out_metrics_repeat_for_the_same_seed(self):
         _, s = self.server.json("POST", "/api/v1/sessions", SLIPPERY, expect=201)
         self.server.step(s["id"], 20)
@@ -220,7 +232,7 @@ class ResearchTest(unittest.TestCase):
         self.assertGreaterEqual(len(csv.decode().strip().splitlines()) - 1, summary["complete_runs"] * 2 * 60)
         # A complete run's drill-down is there; a run never started has none.
         self.get(f"/api/v1/experiments/{eid}/runs/0", "/api/v1/experiments/{id}/runs/{run}")
-        self.get(f"/api/v1/experiments/{eid}/runs/199", "/api/v1/experiments/{id}/runs/{run}")
+        self.get(f"/api/v1/experiments/{eid}/runs/199", "/api/v1/experiments/{id}/runs/{run}", expect=409)
         # After a restart: the same partial results.
         self.server.restart()
         _, again = self.server.json("GET", f"/api/v1/experiments/{eid}", expect=200)

@@ -35,8 +35,10 @@ export function numbersPanel() {
     h('p', { class: 'meta' }, 'Why the score falls: it is a sum over all experiences seen, each contributing log P ≤ 0. ',
       'Judge learning by the log-likelihood per experience, the held-out log-likelihood and (rules worlds) the distance to the true rules.'));
   let lastHeldOut = null;
+  let hasWorld = true;  // uploaded data has no world to sample a held-out set from
   return {
     element,
+    setHasWorld(on) { hasWorld = on; },
     // The figures of `record` (the last step); the held-out ones from the last step that measured them.
     update(record, history = null) {
       if (!record) return;
@@ -52,7 +54,9 @@ export function numbersPanel() {
         const source = heldOut ? lastHeldOut : record;
         values[key].textContent = source ? show(source) : '–';
       }
-      measuredAt.textContent = `at step ${record.step}${lastHeldOut ? `; held-out at step ${lastHeldOut.step}` : `; held-out from step ${HELD_OUT_EVERY}`}`;
+      const heldOut = !hasWorld ? '; no held-out metrics (uploaded data has no world)'
+        : lastHeldOut ? `; held-out at step ${lastHeldOut.step}` : `; held-out from step ${HELD_OUT_EVERY}`;
+      measuredAt.textContent = `at step ${record.step}${heldOut}`;
     },
   };
 }

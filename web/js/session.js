@@ -86,6 +86,7 @@ export function renderSession(view, id) {
     showMeta();
     picture.hidden = session.config.world.kind !== 'desk';
     actionSelect.disabled = doButton.disabled = !session.has_world;
+    numbers.setHasWorld(session.has_world);
     runNButton.textContent = session.config.policy?.kind === 'plan' ? 'Run steps' : 'Run random steps';
     countInput.setAttribute('aria-label', session.config.policy?.kind === 'plan' ? 'Number of steps' : 'Number of random steps');
   }
