@@ -620,7 +620,12 @@ class ExperimentTest(ServerTest):
                 break
             time.sleep(0.1)
         self.assertEqual(e["experiment"]["status"], "cancelled")
-        self.expect_error("GET", f"/api/v1/experiments/{eid}?format=csv", 409)
+        # A cancelled experiment keeps its partial results (issue 15; research_test.py).
+        status, _, csv = self.server.request("GET", f"/api/v1/experiments/{eid}?format=csv")
+        self.assertEqual(status, 200)
+        self.assertTrue(csv.decode().startswith("setting,run,step,"))
+        _, full = self.server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+        self.assertTrue(full["experiment"]["summary"]["cancelled"])
         self.expect_error("POST", "/api/v1/experiments", 400, body={"runs": 0}, field="runs")
         self.expect_error("POST", "/api/v1/experiments", 400, body={"settings": ["batch+fuzzy"]}, field="settings")
         self.expect_error("POST", "/api/v1/experiments", 400,

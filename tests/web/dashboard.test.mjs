@@ -78,8 +78,8 @@ test('run a small experiment (2 runs × 10 steps) and see its charts', async () 
   await page.getByLabel('Steps per run').fill('10');
   await page.getByRole('button', { name: 'Run experiment' }).click();
   await page.waitForURL(/#\/experiments\/e\d+$/);
-  await page.locator('table.figures tbody tr').first().waitFor({ timeout: 120000 });
-  assert.equal(await page.locator('table.figures tbody tr').count(), 6);
+  await page.locator('table.figures.final tbody tr').first().waitFor({ timeout: 120000 });
+  assert.equal(await page.locator('table.figures.final tbody tr').count(), 6);
   assert.ok(await page.locator('.results canvas').count() >= 2, 'runtime and score charts are drawn');
   assert.equal(await page.locator('progress').getAttribute('value'), '2');
   await page.screenshot({ path: join(ARTIFACTS, 'experiment.png'), fullPage: true });

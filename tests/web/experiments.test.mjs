@@ -4,7 +4,7 @@
 // setting ended with, partial results of a cancelled experiment, and the table on a phone.
 //   RULELAB=build/cli/rulelab RULELAB_SOURCE_DIR=. node tests/web/experiments.test.mjs
 import assert from 'node:assert/strict';
-import { openBrowser, run, startServer } from './harness.mjs';
+import { apiClient, openBrowser, run, startServer } from './harness.mjs';
 
 let expectApiErrors = false;  // a test that provokes a 4xx: Chrome logs the response
 const server = await startServer();
@@ -14,12 +14,7 @@ const { page } = b;
 const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-async function api(method, path, body) {
-  const init = { method, headers: { 'Content-Type': 'application/json' } };
-  if (method !== 'GET') init.body = body ? JSON.stringify(body) : '';
-  const res = await fetch(base + path, init);
-  return res.status === 204 ? null : res.json();
-}
+const api = apiClient(base);
 
 async function waitDone(eid) {
   for (let i = 0; i < 600; ++i) {
@@ -147,7 +142,7 @@ test('a cancelled experiment shows its partial results', async () => {
   await partial.waitFor({ timeout: 20000 });
   assert.match(await partial.textContent(), new RegExp(`after ${e.summary.complete_runs} complete runs of 200`));
   assert.ok(e.summary.complete_runs >= 2 && e.summary.complete_runs < 200);
-  await page.locator('section.comparison tr.best').waitFor();
+  await page.locator('section.comparison tr.best').first().waitFor();
   assert.equal(await page.getByRole('button', { name: 'Download steps.csv (partial)' }).count(), 1);
 });
 

@@ -80,3 +80,13 @@ export async function run(tests, { browser, page, consoleErrors }, servers) {
   console.log(failed ? `${failed} failed` : 'all passed');
   process.exit(failed ? 1 : 0);
 }
+
+// A JSON client of the server at `base` for a test's own requests (null for a 204).
+export function apiClient(base) {
+  return async (method, path, body) => {
+    const init = { method, headers: { 'Content-Type': 'application/json' } };
+    if (method !== 'GET') init.body = body ? JSON.stringify(body) : '';
+    const res = await fetch(base + path, init);
+    return res.status === 204 ? null : res.json();
+  };
+}

@@ -4,7 +4,7 @@
 // it covers, and the rule set's history as diffs.
 //   RULELAB=build/cli/rulelab RULELAB_SOURCE_DIR=. node tests/web/rules.test.mjs
 import assert from 'node:assert/strict';
-import { openBrowser, run, startServer } from './harness.mjs';
+import { apiClient, openBrowser, run, startServer } from './harness.mjs';
 
 const server = await startServer();
 const base = `http://127.0.0.1:${server.port}`;
@@ -13,12 +13,7 @@ const { page } = b;
 const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-async function api(method, path, body) {
-  const init = { method, headers: { 'Content-Type': 'application/json' } };
-  if (method !== 'GET') init.body = body ? JSON.stringify(body) : '';
-  const res = await fetch(base + path, init);
-  return res.json();
-}
+const api = apiClient(base);
 
 const { id: sid } = await api('POST', '/api/v1/sessions', { world: { kind: 'rules', name: 'slippery' }, seed: 3 });
 for (let i = 0; i < 40; ++i) await api('POST', `/api/v1/sessions/${sid}/steps`, {});
