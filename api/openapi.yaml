@@ -923,7 +923,7 @@ components:
         step: {type: integer, minimum: 1}
         action: {type: string}
         learn_ms: {type: number, minimum: 0}
-        step_ms: {type: number, minimum: 0, description: "world, planning and learning"}
+        step_ms: {type: number, minimum: 0, description: "world, planning, learning and (every 10th step) the held-out metrics"}
         score: {type: number, nullable: true}
         experiences_seen: {type: integer, minimum: 1}
         experiences_stored: {type: integer, minimum: 1}
@@ -937,7 +937,7 @@ components:
           description: >-
             Every 10th step of a session with a world: the mean log-likelihood per experience of
             the session's held-out set (separate random trajectories sampled once from its world
-            with its seed: 20 × 25 steps, in the desk world 3 × 10).
+            with its seed: 10 trajectories × 20 steps, in the desk world 3 × 10).
         variational_distance: {type: number, minimum: 0, maximum: 1, description: "as held_out_log_likelihood, in rules worlds only: the mean distance to the true next-state distribution"}
         changed_rules: {type: array, items: {type: integer, minimum: 0}}
         state_changed: {type: boolean}

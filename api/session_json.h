@@ -80,7 +80,7 @@ struct HistoryRecord {
   int64_t step = 0;
   std::string action;          // e.g. "grab(61)"
   double learn_seconds = 0;
-  double step_seconds = 0;     // world, planning and learning together
+  double step_seconds = 0;     // world, planning, learning and held-out metrics together
   double score = 0;
   // The score's parts (score = log_likelihood - penalty); the log-likelihood is a sum over the
   // experiences seen (it falls as they accumulate), log_likelihood / experiences_seen its mean.

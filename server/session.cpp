@@ -99,7 +99,9 @@ HistoryRecord Session::Learn(const Experience& e, const std::string& action_text
   r.log_likelihood = report.log_likelihood;
   r.penalty = report.penalty;
   covered_next_ = report.covered;
+  const auto held_out_t0 = std::chrono::steady_clock::now();
   MeasureHeldOut(r, report.rules);
+  r.step_seconds += Seconds(held_out_t0);  // the step's cost includes judging its rules
   r.experiences_seen = report.experiences_seen;
   r.experiences_stored = report.experiences_stored;
   r.rules = report.rules.rules.size();

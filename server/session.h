@@ -118,7 +118,7 @@ class Session {
   // trajectories of kHeldOutSteps random actions (fewer in the desk world, whose physics is
   // slow: kDeskHeldOutTrajectories). Data sessions have no world and no held-out metrics.
   static constexpr int64_t kHeldOutEvery = 10;
-  static constexpr int kHeldOutTrajectories = 20, kDeskHeldOutTrajectories = 3, kHeldOutSteps = 25,
+  static constexpr int kHeldOutTrajectories = 10, kDeskHeldOutTrajectories = 3, kHeldOutSteps = 20,
                        kDeskHeldOutSteps = 10;
   // The experiences (indices into the session's experiences, from `offset` on) that rule
   // `rule` of the published rules covers, at most `limit`; `total` gets how many it covers in
