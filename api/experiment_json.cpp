@@ -1,6 +1,7 @@
 #include "api/experiment_json.h"
 
 #include "api/json_check.h"
+#include "engine/experiment/comparison.h"
 #include "api/learner_json.h"
 
 namespace rulelab::api {
@@ -197,6 +198,43 @@ Json PlanningJson(const ExperimentResult& r) {
           {"curve", std::move(by_setting)}};
 }
 
+// {"<metric>":{"higher_is_better","best","runs","mean":{"<setting>":x},
+//              "paired":{"<baseline>":{"<setting>":{"runs","mean","sd"[,"low","high"]}}}}}
+// for the metrics some run measured.
+Json ComparisonJson(const ExperimentResult& r) {
+  Json out = Json::object();
+  const auto& names = r.spec.settings;
+  for (ComparedMetric m : kComparedMetrics) {
+    const auto per_run = PerRunMetric(r, m);
+    const std::optional<int> best = BestSetting(per_run, m);
+    if (!best) continue;
+    Json mean = Json::object(), paired = Json::object();
+    int runs = 0;
+    for (size_t b = 0; b < names.size(); ++b) {
+      Json against = Json::object();
+      for (size_t s = 0; s < names.size(); ++s) {
+        const PairedDifference d = Paired(per_run, static_cast<int>(s), static_cast<int>(b));
+        Json x = {{"runs", d.runs}, {"mean", Number(d.mean)}, {"sd", Number(d.sd)}};
+        if (d.low) x["low"] = Number(*d.low), x["high"] = Number(*d.high);
+        against[names[s]] = std::move(x);
+      }
+      paired[names[b]] = std::move(against);
+    }
+    for (size_t s = 0; s < names.size(); ++s) {
+      double sum = 0;
+      int n = 0;
+      for (const auto& x : per_run[s]) {
+        if (x) sum += *x, ++n;
+      }
+      mean[names[s]] = n ? Number(sum / n) : Json(nullptr);
+      runs = std::max(runs, n);
+    }
+    out[ComparedMetricName(m)] = {{"higher_is_better", HigherIsBetter(m)}, {"best", names[static_cast<size_t>(*best)]},
+                                 {"runs", runs}, {"mean", std::move(mean)}, {"paired", std::move(paired)}};
+  }
+  return out;
+}
+
 }  // namespace
 
 Json SummaryJson(const ExperimentResult& r) {
@@ -212,7 +250,9 @@ Json SummaryJson(const ExperimentResult& r) {
                     {"mean_score", Number(p.mean_score)},
                     {"sd_score", Number(p.sd_score)},
                     {"mean_experiences_stored", p.mean_stored},
-                    {"mean_rules", p.mean_rules}};
+                    {"mean_rules", p.mean_rules},
+                    {"mean_penalty", Number(p.mean_penalty)},
+                    {"mean_log_likelihood_per_experience", Number(p.mean_log_likelihood_per_experience)}};
       // Only on the steps they were measured.
       if (p.mean_held_out_log_likelihood) point["mean_held_out_log_likelihood"] = Number(*p.mean_held_out_log_likelihood);
       if (p.mean_variational_distance) point["mean_variational_distance"] = Number(*p.mean_variational_distance);
@@ -224,10 +264,64 @@ Json SummaryJson(const ExperimentResult& r) {
             {"seed", r.spec.seed},         {"seconds", r.seconds}, {"cancelled", r.cancelled},
             {"summary", by_setting}};
   if (r.spec.evaluate) j["planning"] = PlanningJson(r);
+  j["complete_runs"] = r.CompleteRuns().size();
+  j["comparison"] = ComparisonJson(r);
   return j;
 }
 
 std::string SummaryText(const ExperimentResult& r) { return SummaryJson(r).dump(); }
+
+std::vector<std::pair<int, std::string>> ExperimentRunTexts(const ExperimentResult& r, const Vocabulary& vocabulary,
+                                                             int begin, int end) {
+  const size_t settings = r.spec.settings.size();
+  // Where each (setting, run) has its records: they are ordered by setting, run, step.
+  std::vector<std::pair<size_t, size_t>> range(settings * static_cast<size_t>(r.spec.runs), {0, 0});
+  for (size_t i = 0; i < r.records.size(); ++i) {
+    const StepRecord& x = r.records[i];
+    if (x.run < begin || x.run >= end) continue;
+    auto& [from, to] = range[static_cast<size_t>(x.setting) * static_cast<size_t>(r.spec.runs) + static_cast<size_t>(x.run)];
+    if (to == 0) from = i;
+    to = i + 1;
+  }
+  std::vector<const RuleSet*> final_rules(range.size(), nullptr);
+  for (const FinalRules& f : r.final_rules) {
+    final_rules[static_cast<size_t>(f.setting) * static_cast<size_t>(r.spec.runs) + static_cast<size_t>(f.run)] = &f.rules;
+  }
+  std::vector<std::pair<int, std::string>> out;
+  for (int run = begin; run < end; ++run) {
+    Json by_setting = Json::object();
+    bool any = false;
+    for (size_t s = 0; s < settings; ++s) {
+      const size_t k = s * static_cast<size_t>(r.spec.runs) + static_cast<size_t>(run);
+      Json curve = Json::array();
+      for (size_t i = range[k].first; i < range[k].second; ++i) {
+        const StepRecord& x = r.records[i];
+        Json p = {{"step", x.step},
+                  {"seconds", x.seconds},
+                  {"score", Number(x.score)},
+                  {"log_likelihood", Number(x.log_likelihood)},
+                  {"penalty", Number(x.penalty)},
+                  {"experiences_stored", x.experiences_stored},
+                  {"rules", x.rules}};
+        if (x.held_out_log_likelihood) p["held_out_log_likelihood"] = Number(*x.held_out_log_likelihood);
+        if (x.variational_distance) p["variational_distance"] = Number(*x.variational_distance);
+        curve.push_back(std::move(p));
+      }
+      any = any || !curve.empty();
+      by_setting[r.spec.settings[s]] = {{"rules", final_rules[k] ? ToJson(vocabulary, *final_rules[k]) : Json(nullptr)},
+                                        {"curve", std::move(curve)}};
+    }
+    if (any) out.emplace_back(run, Json({{"run", run}, {"settings", std::move(by_setting)}}).dump());
+  }
+  return out;
+}
+
+std::string ExperimentRunBody(std::string_view stored, const std::string& id) {
+  Json j = check::ParseStored(stored);
+  if (!j.is_object()) j = Json::object();
+  j["experiment"] = id;
+  return j.dump();
+}
 
 std::string ExperimentText(const ExperimentStatus& e, bool with_summary) {
   Json request = check::ParseStored(e.request);
@@ -270,7 +364,9 @@ int StoredRuns(std::string_view request) {
 
 int StoredRunsDone(std::string_view summary) {
   const Json j = check::ParseStored(summary);
-  return j.is_object() ? j.value("runs", 0) : 0;
+  // "complete_runs" since partial results of cancelled experiments are kept; before, a stored
+  // summary was always of all runs.
+  return j.is_object() ? j.value("complete_runs", j.value("runs", 0)) : 0;
 }
 
 }  // namespace rulelab::api

@@ -59,6 +59,7 @@ Result<std::unique_ptr<Session>> Session::Create(std::string id, const api::Sess
     s->state_ = s->data_.front().pre;
   }
   s->learner_ = std::make_unique<learn::Learner>(*s->vocabulary_, request.learner);
+  s->factory_ = factory;
   if (request.policy.kind == api::PolicyKind::kPlan) RULELAB_RETURN_IF_ERROR(s->CreateAgent(factory));
   return s;
 }
@@ -95,6 +96,12 @@ HistoryRecord Session::Learn(const Experience& e, const std::string& action_text
   r.learn_seconds = report.statistics.seconds;
   r.step_seconds = world_seconds + r.learn_seconds;
   r.score = report.score;
+  r.log_likelihood = report.log_likelihood;
+  r.penalty = report.penalty;
+  covered_next_ = report.covered;
+  const auto held_out_t0 = std::chrono::steady_clock::now();
+  MeasureHeldOut(r, report.rules);
+  r.step_seconds += Seconds(held_out_t0);  // the step's cost includes judging its rules
   r.experiences_seen = report.experiences_seen;
   r.experiences_stored = report.experiences_stored;
   r.rules = report.rules.rules.size();
@@ -131,10 +138,12 @@ void Session::AppendHistoryLocked(const HistoryRecord& r, std::string record_jso
 
 void Session::Publish(const HistoryRecord& r, const std::string& record_json, Experience e, AgentView* view) {
   RuleSet rules = learner_->rules();
+  StoreRuleVersion(r, rules, Rules().rules.size());
   if (view) {
     std::lock_guard<std::mutex> lock(mu_);
     AppendHistoryLocked(r, record_json);
     rules_ = std::move(rules);
+    covered_ = covered_next_;
     PublishAgentLocked(r, std::move(*view));
     return;
   }
@@ -145,6 +154,7 @@ void Session::Publish(const HistoryRecord& r, const std::string& record_json, Ex
   AppendHistoryLocked(r, record_json);
   state_ = world_ ? world_->state() : std::move(e.post);
   rules_ = std::move(rules);
+  covered_ = covered_next_;
   actions_ = std::move(actions);
   scene_ = std::move(scene);
   frames_ = std::move(frames);
@@ -250,6 +260,7 @@ Status Session::Restore(const std::vector<StoredStep>& steps,
     frames_ = world_->ReplayFrames();
   }
   rules_ = learner_->rules();
+  covered_ = learner_->report().covered;
   return Status::Ok();
 }
 
@@ -334,7 +345,7 @@ RuleSet Session::Rules() const {
 
 Session::PublishedRules Session::RulesWithStep() const {
   std::lock_guard<std::mutex> lock(mu_);
-  PublishedRules p{rules_, steps_, {}};
+  PublishedRules p{rules_, steps_, {}, covered_};
   if (!history_.empty()) p.changed = history_.back().changed_rules;
   return p;
 }

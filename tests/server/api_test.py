@@ -174,7 +174,8 @@ class SessionTest(ServerTest):
         self.assertIn("noise", json.loads(body)["error"]["message"])
         status, _, csv = self.server.request("GET", f"/api/v1/sessions/{sid}/history?format=csv")
         lines = csv.decode().strip().splitlines()
-        self.assertEqual(lines[0], "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules")
+        self.assertEqual(lines[0], "step,action,learn_ms,step_ms,score,experiences_seen,experiences_stored,rules,"
+                                   "log_likelihood,penalty,held_out_log_likelihood,variational_distance")
         self.assertEqual(len(lines), 21)
         _, page = self.server.json("GET", f"/api/v1/sessions/{sid}/experiences?offset=5&limit=10", expect=200)
         CONTRACT.validate("GET", "/api/v1/sessions/{id}/experiences", 200, page)
@@ -532,8 +533,8 @@ class ExperimentTest(ServerTest):
         status, _, csv = self.server.request("GET", f"/api/v1/experiments/{eid}?format=csv")
         lines = csv.decode().strip().splitlines()
         self.assertEqual(lines[0], "setting,run,step,seconds,score,experiences_seen,experiences_stored,rules,"
-                                   "held_out_log_likelihood,variational_distance")
-        self.assertTrue(lines[1].endswith(",,"), lines[1])  # no held-out metrics unless asked for
+                                   "held_out_log_likelihood,variational_distance,log_likelihood,penalty")
+        self.assertEqual(lines[1].split(",")[8:10], ["", ""], lines[1])  # no held-out metrics unless asked for
         self.assertNotIn("mean_variational_distance", summary["summary"]["batch"][-1])
         self.assertEqual(len(lines), 1 + 6 * 2 * 10)
         _, listing = self.server.json("GET", "/api/v1/experiments", expect=200)
@@ -621,7 +622,12 @@ class ExperimentTest(ServerTest):
                 break
             time.sleep(0.1)
         self.assertEqual(e["experiment"]["status"], "cancelled")
-        self.expect_error("GET", f"/api/v1/experiments/{eid}?format=csv", 409)
+        # A cancelled experiment keeps its partial results (issue 15; research_test.py).
+        status, _, csv = self.server.request("GET", f"/api/v1/experiments/{eid}?format=csv")
+        self.assertEqual(status, 200)
+        self.assertTrue(csv.decode().startswith("setting,run,step,"))
+        _, full = self.server.json("GET", f"/api/v1/experiments/{eid}", expect=200)
+        self.assertTrue(full["experiment"]["summary"]["cancelled"])
         self.expect_error("POST", "/api/v1/experiments", 400, body={"runs": 0}, field="runs")
         self.expect_error("POST", "/api/v1/experiments", 400, body={"settings": ["batch+fuzzy"]}, field="settings")
         self.expect_error("POST", "/api/v1/experiments", 400,

@@ -9,8 +9,10 @@ import { api, ApiError, download, snapshot, subscribe } from './api.js';
 import { stepChart, PALETTE } from './charts.js';
 import { h, clear, fmt, setTitle } from './dom.js';
 import { planningPanel } from './planning.js';
-import { defaultCard, ruleCard } from './rules.js';
+import { defaultCard, notationLegend, ruleCard } from './rules.js';
 import { objectFilter, selectableLabels } from './picture.js';
+import { numbersPanel } from './numbers.js';
+import { coveredExperiencesDialog, ruleHistoryPanel } from './rulehistory.js';
 
 const PICTURE = { width: 640, height: 480 };
 const CHART_FIELDS = 'step,score,learn_ms,experiences_seen,experiences_stored,rules';
@@ -104,6 +106,10 @@ function sessionView(view, id, first, isClosed) {
   // Rules and charts.
   const rulesFilter = h('p', { class: 'meta rules-filter', role: 'status' });
   const rulesBox = h('section', { class: 'rules', 'aria-label': 'Learned rules', 'aria-live': 'polite' });
+  // The figures of the last step, explained; the rule set's history; the experiences a rule covers.
+  const numbers = numbersPanel();
+  const ruleHistory = ruleHistoryPanel(id);
+  const covered = coveredExperiencesDialog(id);
   const chartBox = h('section', { class: 'charts', 'aria-label': 'Charts' });
   const charts = {};
   const downloads = h('section', { class: 'downloads' }, h('h2', {}, 'Download'),
@@ -121,7 +127,8 @@ function sessionView(view, id, first, isClosed) {
     h('div', { class: 'heading' }, title, meta, message, h('details', { class: 'notes' }, h('summary', {}, 'Tags and notes'), notesForm),
       h('div', { class: 'row' }, deleteButton)),
     h('div', { class: 'left' }, picture, selection, stateText, controls),
-    h('div', { class: 'right' }, planning.element, h('h2', {}, 'Rules'), rulesFilter, rulesBox),
+    h('div', { class: 'right' }, planning.element, numbers.element, h('h2', {}, 'Rules'), notationLegend(), rulesFilter, rulesBox,
+      ruleHistory.element, covered.element),
     chartBox, downloads));
 
   function setMessage(err) {
@@ -176,6 +183,7 @@ function sessionView(view, id, first, isClosed) {
   async function loadSession() {
     session = await api.get(`/api/v1/sessions/${id}`);
     showSession();
+    numbers.setHasWorld(session.has_world);
   }
 
   async function loadActions() {
@@ -196,8 +204,10 @@ function sessionView(view, id, first, isClosed) {
     r.rules.forEach((rule, i) => {
       if (!keep(rule)) return;
       shown++;
-      rulesBox.append(ruleCard(rule, i, changed.has(i)));
+      rulesBox.append(ruleCard(rule, i, changed.has(i),
+        { covered: r.covered?.[i], onShowCovered: (index) => covered.show(index) }));
     });
+    if (r.changed.length) ruleHistory.refresh().catch(setMessage);
     rulesBox.append(defaultCard(r.default_rule));
     rulesFilter.textContent = selected === null ? '' :
       `${shown} of ${r.rules.length} rules could act on ${selected} now (its action's argument; deictic references not checked).`;
@@ -350,6 +360,7 @@ function sessionView(view, id, first, isClosed) {
     const [{ columns }, recent] = await Promise.all([
       api.get(`/api/v1/sessions/${id}/history?format=columns&fields=${CHART_FIELDS}`), recentRecords()]);
     setColumns(columns);
+    numbers.update(recent[recent.length - 1], recent);
     await planning.load(session, recent);
   }
 
@@ -381,6 +392,7 @@ function sessionView(view, id, first, isClosed) {
   // coalesced, so a fast run does not queue up requests.
   let refreshQueued = false, refreshing = false;
   function onStep(record) {
+    if (record.step > lastStep) numbers.update(record);
     appendRecord(record);
     planning.step(record).catch(setMessage);
     if (session && record.step > session.steps) {
