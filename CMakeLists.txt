@@ -50,6 +50,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(api)
+add_subdirectory(mpi)
 add_subdirectory(server)
 add_subdirectory(cli)
 

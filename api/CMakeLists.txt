@@ -3,6 +3,7 @@ add_library(rulelab_api
   json_check.cpp
   json_mapping.cpp
   experiment_json.cpp
+  sweep_json.cpp
   learner_json.cpp
   world_spec.cpp
   session_json.cpp

@@ -9,12 +9,12 @@ using namespace check;
 
 namespace {
 
-Result<std::vector<std::string>> SettingsFromJson(const Json& v) {
+Result<std::vector<std::string>> SettingsFromJson(const Json& v, const std::string& path) {
   if (v.is_string() && v == "all") return learn::AllSettingNames();
-  if (!v.is_array()) return Bad("settings", "\"all\" or a list of setting names");
+  if (!v.is_array()) return Bad(path, "\"all\" or a list of setting names");
   std::vector<std::string> settings;
   for (const auto& x : v) {
-    if (!x.is_string()) return Bad("settings", "expected strings");
+    if (!x.is_string()) return Bad(path, "expected strings");
     settings.push_back(x.get<std::string>());
   }
   return settings;
@@ -27,27 +27,26 @@ Result<int> Count(const Json& v, const std::string& key, int hi) {
   return v.get<int>();
 }
 
-Result<HeldOutSpec> HeldOutFromJson(const Json& v) {
-  if (!v.is_object()) return Bad("held_out", "expected an object");
+Result<HeldOutSpec> HeldOutFromJson(const Json& v, const std::string& path, int max_steps) {
+  if (!v.is_object()) return Bad(path, "expected an object");
   HeldOutSpec h;
-  RULELAB_RETURN_IF_ERROR(CheckObject(v, "held_out", {"trajectories", "steps", "every"}, {"trajectories", "steps"}));
-  RULELAB_ASSIGN_OR_RETURN(h.trajectories, Count(v["trajectories"], "held_out.trajectories", kMaxHeldOutTrajectories));
-  RULELAB_ASSIGN_OR_RETURN(h.steps, Count(v["steps"], "held_out.steps", kMaxExperimentSteps));
+  RULELAB_RETURN_IF_ERROR(CheckObject(v, path, {"trajectories", "steps", "every"}, {"trajectories", "steps"}));
+  RULELAB_ASSIGN_OR_RETURN(h.trajectories, Count(v["trajectories"], Member(path, "trajectories"), kMaxHeldOutTrajectories));
+  RULELAB_ASSIGN_OR_RETURN(h.steps, Count(v["steps"], Member(path, "steps"), max_steps));
   if (v.contains("every")) {
-    RULELAB_ASSIGN_OR_RETURN(h.every, Count(v["every"], "held_out.every", kMaxExperimentSteps));
+    RULELAB_ASSIGN_OR_RETURN(h.every, Count(v["every"], Member(path, "every"), max_steps));
   }
   return h;
 }
 
-Result<PlanningEvaluationSpec> EvaluateFromJson(const Json& j) {
-  const std::string path = "evaluate";
+Result<PlanningEvaluationSpec> EvaluateFromJson(const Json& j, const std::string& path, int max_steps) {
   RULELAB_RETURN_IF_ERROR(CheckObject(j, path,
                                       {"task", "every", "episodes", "max_steps", "planner", "horizon", "samples", "true_rules"},
                                       {"task"}));
   PlanningEvaluationSpec e;
   RULELAB_ASSIGN_OR_RETURN(e.task, GetString(j["task"], Member(path, "task")));
   if (j.contains("every")) {
-    RULELAB_ASSIGN_OR_RETURN(long long every, GetInteger(j["every"], Member(path, "every"), 1, kMaxExperimentSteps));
+    RULELAB_ASSIGN_OR_RETURN(long long every, GetInteger(j["every"], Member(path, "every"), 1, max_steps));
     e.every = static_cast<int>(every);
   }
   if (j.contains("episodes")) {
@@ -90,13 +89,16 @@ Json ToJson(const PlanningEvaluationSpec& e) {
 }
 
 // The bounds that need the whole request: evaluations within the run, and the work in total.
-Status CheckEvaluationSize(const ExperimentRequest& r) {
-  if (r.evaluate->every > r.steps) return Bad("evaluate.every", "must be at most steps (" + std::to_string(r.steps) + ")");
+Status CheckEvaluationSize(const ExperimentRequest& r, const ExperimentLimits& limits, const std::string& path) {
+  if (r.evaluate->every > r.steps) {
+    return Bad(Member(Member(path, "evaluate"), "every"), "must be at most steps (" + std::to_string(r.steps) + ")");
+  }
+  if (limits.max_decisions == 0) return Status::Ok();
   const long long decisions = static_cast<long long>(r.runs) * static_cast<long long>(r.settings.size() + 1) *
                               (r.steps / r.evaluate->every) * r.evaluate->episodes * r.evaluate->max_steps;
-  if (decisions > kMaxEvaluationDecisions) {
-    return Bad("evaluate", "up to " + std::to_string(decisions) + " planner calls (runs × (settings + 1) × steps / every × " +
-                               "episodes × max_steps); at most " + std::to_string(kMaxEvaluationDecisions) +
+  if (decisions > limits.max_decisions) {
+    return Bad(Member(path, "evaluate"), "up to " + std::to_string(decisions) + " planner calls (runs × (settings + 1) × steps / every × " +
+                               "episodes × max_steps); at most " + std::to_string(limits.max_decisions) +
                                ": fewer runs, episodes or evaluations");
   }
   return Status::Ok();
@@ -104,37 +106,39 @@ Status CheckEvaluationSize(const ExperimentRequest& r) {
 
 }  // namespace
 
-Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j) {
-  if (!j.is_object()) return Error::InvalidArgument("body: expected an object");
+Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j, const ExperimentLimits& limits,
+                                                    const std::string& path) {
+  if (!j.is_object()) return path.empty() ? Error::InvalidArgument("body: expected an object") : Bad(path, "expected an object");
   ExperimentRequest r;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
+    const std::string mp = Member(path, k);
     const Json& v = it.value();
     if (k == "world") {
       RULELAB_ASSIGN_OR_RETURN(r.world, WorldRequestFromJson(v));
     } else if (k == "settings") {
-      RULELAB_ASSIGN_OR_RETURN(r.settings, SettingsFromJson(v));
+      RULELAB_ASSIGN_OR_RETURN(r.settings, SettingsFromJson(v, mp));
     } else if (k == "runs") {
-      RULELAB_ASSIGN_OR_RETURN(r.runs, Count(v, k, kMaxExperimentRuns));
+      RULELAB_ASSIGN_OR_RETURN(r.runs, Count(v, mp, limits.max_runs));
     } else if (k == "steps") {
-      RULELAB_ASSIGN_OR_RETURN(r.steps, Count(v, k, kMaxExperimentSteps));
+      RULELAB_ASSIGN_OR_RETURN(r.steps, Count(v, mp, limits.max_steps));
     } else if (k == "seed") {
-      if (!v.is_number_unsigned()) return Bad("seed", "a non-negative integer");
+      if (!v.is_number_unsigned()) return Bad(mp, "a non-negative integer");
       r.seed = v.get<uint64_t>();
     } else if (k == "evaluate") {
-      RULELAB_ASSIGN_OR_RETURN(r.evaluate, EvaluateFromJson(v));
+      RULELAB_ASSIGN_OR_RETURN(r.evaluate, EvaluateFromJson(v, mp, limits.max_steps));
     } else if (k == "learner") {
       if (v.is_object() && v.contains("seed")) {
-        return Bad("learner.seed", "each run's learners are seeded from the experiment's seed");
+        return Bad(Member(mp, "seed"), "each run's learners are seeded from the experiment's seed");
       }
-      RULELAB_ASSIGN_OR_RETURN(r.learner, LearnerParametersFromJson(v, "learner", r.learner));
+      RULELAB_ASSIGN_OR_RETURN(r.learner, LearnerParametersFromJson(v, mp, r.learner));
     } else if (k == "held_out") {
-      RULELAB_ASSIGN_OR_RETURN(r.held_out, HeldOutFromJson(v));
+      RULELAB_ASSIGN_OR_RETURN(r.held_out, HeldOutFromJson(v, mp, limits.max_steps));
     } else {
-      return Bad(k, "unknown member '" + k + "'");
+      return Bad(mp, "unknown member '" + k + "'");
     }
   }
-  if (r.evaluate) RULELAB_RETURN_IF_ERROR(CheckEvaluationSize(r));
+  if (r.evaluate && limits.whole) RULELAB_RETURN_IF_ERROR(CheckEvaluationSize(r, limits, path));
   return r;
 }
 

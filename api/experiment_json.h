@@ -46,8 +46,20 @@ struct ExperimentRequest {
   std::optional<PlanningEvaluationSpec> evaluate;
 };
 
-// Strict, as the other requests; the settings' names are checked by ValidateSpec.
-Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j);
+// The bounds a request is read under: the server's (the default) or a sweep's
+// (api/sweep_json.h), which runs as a batch job and may be larger.
+struct ExperimentLimits {
+  int max_runs = kMaxExperimentRuns;
+  int max_steps = kMaxExperimentSteps;  // steps, held_out.steps, held_out.every, evaluate.every
+  long long max_decisions = kMaxEvaluationDecisions;  // 0: no bound
+  bool whole = true;  // false: a part of an experiment (a sweep's base or cell), without the
+                      // checks that need the whole (evaluate.every <= steps, the decisions)
+};
+
+// Strict, as the other requests; the settings' names are checked by ValidateSpec. Errors name
+// the member under `path` ("cells[2].learner.alpha" for path "cells[2]").
+Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j, const ExperimentLimits& limits = {},
+                                                    const std::string& path = "");
 Result<ExperimentRequest> ExperimentRequestFromBody(std::string_view body);
 // Normalised: everything the runs depend on, so that the stored request alone runs the
 // experiment again (after a restart) with the same results.

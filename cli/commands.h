@@ -11,6 +11,7 @@ void AddLearnCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddExperimentCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
 void AddWorldCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   rulelab::cli::AddEvaluateCommand(app);
   rulelab::cli::AddSimulateCommand(app);
   rulelab::cli::AddExperimentCommand(app);
+  rulelab::cli::AddSweepCommand(app);
   rulelab::cli::AddWorldCommand(app);
   rulelab::cli::AddServeCommand(app);
   rulelab::cli::AddRenderCommand(app);

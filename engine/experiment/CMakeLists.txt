@@ -1,4 +1,5 @@
-# engine/experiment: the thesis's six-setting comparison over any world, and planning success
-# as a measure of each setting's rules (planning_evaluation).
-rulelab_layer_library(rulelab_experiment SOURCES experiment.cpp planning_evaluation.cpp
+# engine/experiment: the thesis's six-setting comparison over any world, planning success
+# as a measure of each setting's rules (planning_evaluation), and sweeps of many experiments
+# over threads and MPI ranks (sweep: storage; sweep_scheduler: handing out (cell, run) pairs).
+rulelab_layer_library(rulelab_experiment SOURCES experiment.cpp planning_evaluation.cpp sweep.cpp sweep_scheduler.cpp
   USES rulelab_learn rulelab_world rulelab_plan)

@@ -1,5 +1,7 @@
 #include "engine/experiment/experiment.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -45,17 +47,8 @@ bool MeasuresHeldOut(const ExperimentSpec& spec, int step) {
   return spec.held_out.trajectories > 0 && (step % spec.held_out.every == 0 || step == spec.steps);
 }
 
-namespace {
-
-// The held-out experiences and their judge, made once per experiment. The world they came
-// from is kept: the metrics refer to its vocabulary.
-struct HeldOut {
-  std::unique_ptr<World> world;
-  std::optional<learn::HeldOutMetrics> metrics;
-};
-
-Result<HeldOut> MakeHeldOut(const ExperimentSpec& spec, const WorldFactory& make_world) {
-  HeldOut h;
+Result<ExperimentContext> MakeExperimentContext(const ExperimentSpec& spec, const WorldFactory& make_world) {
+  ExperimentContext h;
   if (spec.held_out.trajectories == 0) return h;
   RULELAB_ASSIGN_OR_RETURN(
       const std::vector<Experience> experiences,
@@ -71,6 +64,8 @@ Result<HeldOut> MakeHeldOut(const ExperimentSpec& spec, const WorldFactory& make
   h.metrics = std::move(m);
   return h;
 }
+
+namespace {
 
 // One run: its trajectory, then every setting learning along it; with spec.evaluate, the
 // planning records of the run go to `planning`.
@@ -130,16 +125,44 @@ Result<std::vector<StepRecord>> RunOne(const ExperimentSpec& spec, const WorldFa
 
 }  // namespace
 
+Result<RunRecords> RunExperimentRun(const ExperimentSpec& spec, const WorldFactory& make_world,
+                                    const ExperimentContext& context, int run, const std::atomic<bool>* cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunRecords out;
+  out.run = run;
+  RULELAB_ASSIGN_OR_RETURN(out.steps, RunOne(spec, make_world, run, context.metrics ? &*context.metrics : nullptr,
+                                             cancel, out.planning));
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+ExperimentResult AssembleExperiment(const ExperimentSpec& spec, std::vector<RunRecords> runs) {
+  ExperimentResult result;
+  result.spec = spec;
+  std::sort(runs.begin(), runs.end(), [](const RunRecords& a, const RunRecords& b) { return a.run < b.run; });
+  // Records ordered by setting, run, step, whatever order the runs finished in.
+  for (size_t s = 0; s < spec.settings.size(); ++s) {
+    for (const RunRecords& run : runs) {
+      for (const StepRecord& r : run.steps) {
+        if (r.setting == static_cast<int>(s)) result.records.push_back(r);
+      }
+    }
+  }
+  std::vector<std::vector<PlanningRecord>> planning_per_run;
+  for (RunRecords& run : runs) {
+    planning_per_run.push_back(std::move(run.planning));
+    result.seconds += run.seconds;
+  }
+  result.planning = OrderPlanningRecords(spec.settings.size(), planning_per_run);
+  return result;
+}
+
 Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFactory& make_world,
                                        ExperimentProgress* progress) {
   RULELAB_RETURN_IF_ERROR(ValidateSpec(spec));
   const auto t0 = std::chrono::steady_clock::now();
-  RULELAB_ASSIGN_OR_RETURN(const HeldOut held_out, MakeHeldOut(spec, make_world));
-  const learn::HeldOutMetrics* metrics = held_out.metrics ? &*held_out.metrics : nullptr;
-  ExperimentResult result;
-  result.spec = spec;
-  std::vector<std::vector<StepRecord>> per_run(static_cast<size_t>(spec.runs));
-  std::vector<std::vector<PlanningRecord>> planning_per_run(static_cast<size_t>(spec.runs));
+  RULELAB_ASSIGN_OR_RETURN(const ExperimentContext context, MakeExperimentContext(spec, make_world));
+  std::vector<RunRecords> per_run(static_cast<size_t>(spec.runs));
   std::atomic<int> next{0};
   std::mutex error_mutex;
   std::optional<Error> error;
@@ -152,15 +175,13 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
         std::lock_guard<std::mutex> lock(error_mutex);
         if (error) return;
       }
-      std::vector<PlanningRecord> planning;
-      auto records = RunOne(spec, make_world, run, metrics, cancel, planning);
+      auto records = RunExperimentRun(spec, make_world, context, run, cancel);
       if (!records.ok()) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = records.error();
         return;
       }
       per_run[static_cast<size_t>(run)] = std::move(records).value();
-      planning_per_run[static_cast<size_t>(run)] = std::move(planning);
       if (progress) {
         const int done = progress->runs_done.fetch_add(1) + 1;
         if (progress->on_run) progress->on_run(done);
@@ -173,16 +194,8 @@ Result<ExperimentResult> RunExperiment(const ExperimentSpec& spec, const WorldFa
   worker();
   for (auto& t : threads) t.join();
   if (error) return *error;
+  ExperimentResult result = AssembleExperiment(spec, std::move(per_run));
   result.cancelled = cancel && cancel->load();
-  // Records ordered by setting, run, step, whatever order the runs finished in.
-  for (size_t s = 0; s < spec.settings.size(); ++s) {
-    for (const auto& run : per_run) {
-      for (const StepRecord& r : run) {
-        if (r.setting == static_cast<int>(s)) result.records.push_back(r);
-      }
-    }
-  }
-  result.planning = OrderPlanningRecords(spec.settings.size(), planning_per_run);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -19,6 +19,7 @@
 
 #include "engine/experiment/planning_evaluation.h"
 #include "engine/learn/learner.h"
+#include "engine/learn/metrics.h"
 #include "engine/world/world.h"
 
 namespace rulelab {
@@ -83,6 +84,37 @@ struct ExperimentProgress {
   // Called after each run, from the thread that ran it, with the runs done so far.
   std::function<void(int)> on_run;
 };
+
+// What one run yields (RunExperimentRun): its records, as RunExperiment gathers them, and its
+// wall time. A sweep (engine/experiment/sweep.h) ships these between processes and stores them.
+struct RunRecords {
+  int run = 0;
+  std::vector<StepRecord> steps;          // by setting, step
+  std::vector<PlanningRecord> planning;   // with `evaluate`: as EvaluateStep appends them
+  double seconds = 0;                     // wall time of the run
+};
+
+// What every run of one experiment shares: the held-out experiences and their judge, sampled
+// once from the experiment's seed (none without held-out metrics), with the world they came
+// from (the metrics refer to its vocabulary). Read-only once made: runs on several threads
+// may share one.
+struct ExperimentContext {
+  std::unique_ptr<World> world;
+  std::optional<learn::HeldOutMetrics> metrics;
+};
+Result<ExperimentContext> MakeExperimentContext(const ExperimentSpec& spec, const WorldFactory& make_world);
+
+// Run `run` of the experiment: its trajectory, then every setting learning along it, exactly
+// as RunExperiment does it (a run's records depend on the spec and `run` only, not on which
+// process or thread runs it, nor on how many runs there are). REQUIRES: ValidateSpec(spec) is
+// Ok, 0 <= run < spec.runs, `context` made for this spec. Stops early, with the records so
+// far, when *cancel becomes true. Errors name the run and step.
+Result<RunRecords> RunExperimentRun(const ExperimentSpec& spec, const WorldFactory& make_world,
+                                    const ExperimentContext& context, int run, const std::atomic<bool>* cancel = nullptr);
+
+// The experiment's result from its runs' records (any order; one entry per run), records
+// ordered as RunExperiment orders them; `seconds` is the runs' wall times summed.
+ExperimentResult AssembleExperiment(const ExperimentSpec& spec, std::vector<RunRecords> runs);
 
 // The seed of run r's trajectory (and of its learners): a mix of the experiment's seed and r.
 uint64_t RunSeed(uint64_t seed, int run);

@@ -6,7 +6,7 @@ Usage: tests/layers/include_check.py [--root DIR] [--doc FILE]     check the tre
 
 The link enforces the layers only for non-inline code (cmake/layers.cmake); header-only code
 would compile anywhere. So this script reads every source file under engine/, api/, server/,
-render/ and cli/ and fails, naming file:line, on an include that the table below does not allow.
+render/, mpi/ and cli/ and fails, naming file:line, on an include that the table below does not allow.
 It also fails when docs/architecture.md's table of folders and what each may use says otherwise
 than ALLOWED, so that the document and the check cannot drift apart.
 """
@@ -35,8 +35,9 @@ ALLOWED = {
     "render": ["engine/core", "engine/logic", "engine/world"],
     "server": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world", "engine/world/desk",
                "engine/worlds", "engine/experiment", "engine/plan", "api", "render"],
+    "mpi": ["engine/core", "engine/experiment"],
     "cli": ["engine/core", "engine/logic", "engine/formats", "engine/learn", "engine/world", "engine/world/desk",
-            "engine/worlds", "engine/experiment", "engine/plan", "api", "render", "server"],
+            "engine/worlds", "engine/experiment", "engine/plan", "api", "render", "server", "mpi"],
 }
 
 # Of some folders, other folders may include only these headers: what the programs that do
@@ -51,7 +52,7 @@ PRIVATE_HEADERS = {
     "engine/world/desk/physics.h": "engine/world/desk",
 }
 
-SOURCE_FOLDERS = ["engine", "api", "server", "render", "cli"]
+SOURCE_FOLDERS = ["engine", "api", "server", "render", "mpi", "cli"]
 SUFFIXES = (".h", ".hpp", ".cpp", ".cc")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
