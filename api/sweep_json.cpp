@@ -22,7 +22,11 @@ Error Renamed(const Error& e, const std::string& from, const std::string& to) {
   }
   const std::string field = to + f.substr(from.size());
   std::string message = e.message();
-  if (message.compare(0, f.size() + 2, f + ": ") == 0) message = field + message.substr(f.size());
+  if (message.compare(0, f.size() + 2, f + ": ") == 0) {
+    message = field + message.substr(f.size());
+  } else {
+    message = field + ": " + message;
+  }
   return Error(e.code(), message, field);
 }
 

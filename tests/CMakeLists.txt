@@ -34,6 +34,7 @@ add_executable(rulelab_api_tests
   api/scenario_json_test.cpp
   api/requests_test.cpp
   api/world_spec_test.cpp
+  api/sweep_json_test.cpp
 )
 target_include_directories(rulelab_api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The world-spec tests make desk worlds: Bullet is linked in, as in the desk world's own tests.

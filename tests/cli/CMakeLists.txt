@@ -214,3 +214,42 @@ rulelab_cli_test(NAME solve_bad_task EXIT 2 STREAM stderr
 rulelab_cli_test(NAME solve_needs_rules EXIT 2 STREAM stderr
   MATCH "give --rules, --true-rules or --learn"
   ARGS solve --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --task tower:3)
+
+# Sweeps (issue 17, docs/sweeps.md): sweep_test.py says what each case shows. The MPI cases
+# (label `mpi`) exist when the build found MPI; Open MPI runs as root only when told to, which
+# the script does.
+foreach(case equals_experiment resume)
+  add_test(NAME cli.sweep_${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${case})
+  set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120
+    ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
+endforeach()
+if(RULELAB_MPIEXEC)
+  foreach(case mpi mpi_kill)
+    add_test(NAME cli.sweep_${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${case})
+    set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120 LABELS mpi RUN_SERIAL ON
+      ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPIRUN=${RULELAB_MPIEXEC};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
+  endforeach()
+endif()
+# Bad specs: the error names the member, or the cell, and nothing is written.
+rulelab_cli_test(NAME sweep_bad_alpha EXIT 2 STREAM stderr
+  MATCH "bad_sweep_alpha\\.json: cells\\[2\\]\\.learner\\.alpha: must be"
+  ARGS sweep --spec ${bad}/bad_sweep_alpha.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --no-mpi)
+rulelab_cli_test(NAME sweep_bad_grid_axis EXIT 2 STREAM stderr
+  MATCH "grid\\.learner\\.alfa\\[0\\]: unknown member 'alfa'"
+  ARGS sweep --spec ${bad}/bad_sweep_grid.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --no-mpi)
+rulelab_cli_test(NAME sweep_bad_cell EXIT 2 STREAM stderr
+  MATCH "cell 1 \\(grid point 1\\): evaluate\\.every: must be at most steps \\(5\\)"
+  ARGS sweep --spec ${bad}/bad_sweep_cell.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --no-mpi)
+rulelab_cli_test(NAME sweep_unknown_member EXIT 2 STREAM stderr
+  MATCH "cels: unknown member"
+  ARGS sweep --spec ${bad}/bad_sweep_unknown.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --no-mpi)
+rulelab_cli_test(NAME sweep_bad_world EXIT 2 STREAM stderr
+  MATCH "cells\\[1\\]\\.world: "
+  ARGS sweep --spec ${bad}/bad_sweep_world.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --no-mpi)
+rulelab_cli_test(NAME sweep_too_many_pairs EXIT 2 STREAM stderr
+  MATCH "200000 \\(cell, run\\) pairs; at most 100000"
+  ARGS sweep --spec ${bad}/bad_sweep_size.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --no-mpi)
+rulelab_cli_test(NAME sweep_mpi_module_missing EXIT 1 STREAM stderr
+  MATCH "the MPI module '/nonexistent/librulelab_mpi\\.so' cannot be loaded.*built without MPI"
+  ENV RULELAB_MPI_MODULE=/nonexistent/librulelab_mpi.so
+  ARGS sweep --spec ${PROJECT_SOURCE_DIR}/data/sweeps/ci.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad --mpi)
