@@ -10,9 +10,11 @@ packages=(
   libbullet-dev libosmesa6-dev libpng-dev
   libcpp-httplib-dev libsqlite3-dev libnauty2-dev libbrotli-dev zlib1g-dev
 )
-# Extras for the test suite: the fuzzers (clang + libFuzzer runtime) and the browser tests.
+# Extras for the test suite: the fuzzers (clang + libFuzzer runtime), the browser tests and the
+# MPI sweep tests (Open MPI: optional for a build, which then has no MPI module; README.md).
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(clang libclang-rt-14-dev chromium nodejs npm python3 python3-yaml python3-jsonschema)
+  packages+=(clang libclang-rt-14-dev chromium nodejs npm python3 python3-yaml python3-jsonschema
+             libopenmpi-dev openmpi-bin)
 fi
 
 missing=()

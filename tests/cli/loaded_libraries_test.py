@@ -18,13 +18,16 @@ HEAVY = {
     "renderer": ["libOSMesa.so", "libLLVM-"],
     "server": ["libcpp-httplib.so", "libssl.so", "libsqlite3.so"],
     "desk physics": ["libBulletDynamics.so", "libBulletCollision.so"],
+    "MPI": ["libmpi.so", "libopen-pal.so", "libpmix.so"],
 }
 
 
-def loaded(rulelab, args):
+def loaded(rulelab, args, cwd):
     """The file names the dynamic loader mapped while `rulelab args` ran, and its exit code."""
-    env = dict(os.environ, LD_DEBUG="files")
-    result = subprocess.run([rulelab, *args], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    # Open MPI runs as root (CI) only when told; harmless otherwise.
+    env = dict(os.environ, LD_DEBUG="files", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    result = subprocess.run([rulelab, *args], env=env, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
     names = set(re.findall(r"file=(\S+)\s+\[", result.stderr))
     return {os.path.basename(n) for n in names}, result.returncode
 
@@ -50,6 +53,8 @@ def main():
             "experiment (rules world)": ["experiment", "--world", "rules:" + ",".join(
                 os.path.join(world, f) for f in ("symbols.dat", "rules.dat", "state3.dat")), "--settings", "batch+exact",
                 "--runs", "1", "--steps", "5", "--out", os.path.join(out, "exp")],
+            "sweep (one process)": ["sweep", "--spec", os.path.join(source, "data", "sweeps", "ci.json"), "--out",
+                                    os.path.join(out, "sweep"), "--no-mpi", "--jobs", "1"],
         }
         # What each of these must load (its part) and must not (the others).
         heavy = {
@@ -59,10 +64,14 @@ def main():
             "world": (["world", "--scenario", "thesis", "--steps", "1", "--out", os.path.join(out, "w")],
                       {"desk physics"}),
         }
+        # `sweep --mpi` (a singleton MPI job) where the build has the MPI module.
+        if os.path.exists(os.path.join(os.path.dirname(os.path.abspath(rulelab)), "librulelab_mpi.so")):
+            heavy["sweep --mpi"] = (["sweep", "--spec", os.path.join(source, "data", "sweeps", "ci.json"), "--out",
+                                     os.path.join(out, "sweep_mpi"), "--mpi", "--jobs", "1"], {"MPI"})
         runs = {name: (args, set()) for name, args in light.items()}
         runs.update(heavy)
         for name, (args, parts) in runs.items():
-            names, code = loaded(rulelab, args)
+            names, code = loaded(rulelab, args, source)
             if code != 0:
                 failures.append(f"rulelab {name}: exit code {code}")
                 continue
