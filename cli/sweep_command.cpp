@@ -195,7 +195,7 @@ class Gatherer {
 
 struct Options {
   std::string spec, out;
-  int jobs = 0;  // 0: the default (all cores alone, 1 under MPI)
+  int jobs = -1;  // unset: all cores alone, 1 under MPI; 0: rank 0 only hands out and gathers
   bool mpi = false, no_mpi = false;
 };
 
@@ -266,7 +266,8 @@ void RunCoordinator(const Options& opt, mpi::MpiMessenger* messenger) {
               ranks == 1 ? "" : "s");
   std::fflush(stdout);
   for (int r = 1; r < ranks; ++r) OrExit(messenger->Send(r, kSweepSpecTag, text), kExitFailure);
-  const int jobs = opt.jobs > 0 ? opt.jobs : (messenger ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  int jobs = opt.jobs >= 0 ? opt.jobs : (messenger ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  if (jobs == 0 && ranks < 2) jobs = 1;  // someone has to run the pairs
   PairRunner runner(spec);
   auto tally = CoordinateSweep(
       todo, jobs, std::ref(runner), [&](SweepPair p, const std::string& t) { return gatherer.Take(p, t); }, messenger);
@@ -292,8 +293,10 @@ void AddSweepCommand(CLI::App& app) {
   cmd->add_option("--spec", opt->spec, "the sweep (JSON: base, cells, grid)")->required();
   cmd->add_option("--out", opt->out, "directory of the results (and of the sweep's journal: run it again to resume)")
       ->required();
-  cmd->add_option("--jobs", opt->jobs, "pairs run at once by this process (default: one per core; 1 under MPI)")
-      ->check(CLI::Range(1, 256));
+  cmd->add_option("--jobs", opt->jobs,
+                  "pairs run at once by this process (default: one per core; under MPI 1, and 0 makes rank 0 only "
+                  "hand out pairs and gather)")
+      ->check(CLI::Range(0, 256));
   auto* use_mpi = cmd->add_flag("--mpi", opt->mpi, "use MPI even when no MPI launcher is seen");
   cmd->add_flag("--no-mpi", opt->no_mpi, "run in this process alone, even under mpirun")->excludes(use_mpi);
   cmd->callback([opt]() {

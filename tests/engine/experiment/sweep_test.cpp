@@ -17,19 +17,10 @@
 #include "engine/experiment/sweep.h"
 #include "engine/experiment/sweep_scheduler.h"
 #include "engine/world/rules_world.h"
+#include "rules_world_support.h"
 
 namespace rulelab {
 namespace {
-
-WorldFactory SlipperyFactory() {
-  const std::string dir = std::string(RULELAB_SOURCE_DIR) + "/data/worlds/slippery/";
-  auto d = LoadRulesWorld(dir + "symbols.dat", dir + "rules.dat", dir + "state.dat");
-  EXPECT_TRUE(d.ok());
-  auto shared = std::make_shared<const RulesWorldDescription>(std::move(d).value());
-  return [shared]() -> Result<std::unique_ptr<World>> {
-    return std::unique_ptr<World>(std::make_unique<RulesWorld>(*shared));
-  };
-}
 
 ExperimentSpec SmallSpec() {
   ExperimentSpec spec;
