@@ -62,6 +62,9 @@ Result<SweepTally> CoordinateSweep(const std::vector<SweepPair>& todo, int local
   SweepTally tally;
   std::optional<Error> failure;
   int remote_in_flight = 0;
+  // Per worker rank: pairs handed out and not yet back, and requests not yet answered.
+  std::vector<int> in_flight(static_cast<size_t>(ranks), 0), wants(static_cast<size_t>(ranks), 0);
+  const size_t workers = static_cast<size_t>(ranks - 1) + static_cast<size_t>(local_jobs);
   auto fail = [&](Error e) {
     if (!failure) failure = std::move(e);
     std::lock_guard<std::mutex> lock(mutex);
@@ -115,6 +118,7 @@ Result<SweepTally> CoordinateSweep(const std::vector<SweepPair>& todo, int local
             continue;
           }
           --remote_in_flight;
+          --in_flight[static_cast<size_t>(m.from)];
           if (m.tag == kSweepResultTag) {
             give(pair, rest, true);
           } else {
@@ -125,13 +129,28 @@ Result<SweepTally> CoordinateSweep(const std::vector<SweepPair>& todo, int local
                                std::to_string(m.tag) + ")"));
           continue;
         }
-        // Its next pair; none once all are handed out (it waits for kStop).
-        if (const auto next = take()) {
-          if (Status s = messenger->Send(m.from, kSweepAssignTag, PairHeader(*next)); !s.ok()) {
-            fail(s.error());
-          } else {
-            ++remote_in_flight;
+        ++wants[static_cast<size_t>(m.from)];  // kReady and kResult each ask for a pair
+      }
+      // Answer what can be answered: a worker holds up to two pairs (the one it runs and the
+      // next, so that it never waits for the round trip), except near the end, where a second
+      // pair would wait behind the first while another worker is idle. Once all are handed
+      // out, the requests stay unanswered (the worker waits for kStop).
+      for (int w = 1; w < ranks && !failure; ++w) {
+        const size_t i = static_cast<size_t>(w);
+        while (wants[i] > 0) {
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (stopping || pending.empty() || (in_flight[i] > 0 && pending.size() <= workers)) break;
           }
+          const auto next = take();
+          if (!next) break;
+          if (Status s = messenger->Send(w, kSweepAssignTag, PairHeader(*next)); !s.ok()) {
+            fail(s.error());
+            break;
+          }
+          --wants[i];
+          ++in_flight[i];
+          ++remote_in_flight;
         }
       }
     }
@@ -151,14 +170,37 @@ Result<SweepTally> CoordinateSweep(const std::vector<SweepPair>& todo, int local
 }
 
 Status WorkSweep(Messenger& messenger, const SweepPairRunner& run) {
+  // Two requests: the pair to run and the next (CoordinateSweep says when it sends the second).
   RULELAB_RETURN_IF_ERROR(messenger.Send(0, kSweepReadyTag, ""));
-  while (true) {
-    RULELAB_ASSIGN_OR_RETURN(const Messenger::Message m, messenger.Receive(0));
-    if (m.tag == kSweepStopTag) return Status::Ok();
+  RULELAB_RETURN_IF_ERROR(messenger.Send(0, kSweepReadyTag, ""));
+  std::deque<SweepPair> assigned;
+  auto take = [&](const Messenger::Message& m) -> Result<bool> {  // false: kStop
+    if (m.tag == kSweepStopTag) return false;
     SweepPair pair;
     if (m.tag != kSweepAssignTag || !ParsePair(m.bytes, pair, nullptr)) {
       return Error::Internal("rank 0 sent an unexpected message (tag " + std::to_string(m.tag) + ")");
     }
+    assigned.push_back(pair);
+    return true;
+  };
+  bool stopped = false;
+  while (true) {
+    // What has arrived, without waiting; then wait only when there is nothing to run.
+    while (!stopped) {
+      RULELAB_ASSIGN_OR_RETURN(std::optional<Messenger::Message> m, messenger.Poll());
+      if (!m) break;
+      RULELAB_ASSIGN_OR_RETURN(const bool more, take(*m));
+      stopped = !more;
+    }
+    if (assigned.empty()) {
+      if (stopped) return Status::Ok();
+      RULELAB_ASSIGN_OR_RETURN(const Messenger::Message m, messenger.Receive(0));
+      RULELAB_ASSIGN_OR_RETURN(const bool more, take(m));
+      stopped = !more;
+      continue;
+    }
+    const SweepPair pair = assigned.front();
+    assigned.pop_front();
     Result<std::string> text = run(pair);
     if (text.ok()) {
       RULELAB_RETURN_IF_ERROR(messenger.Send(0, kSweepResultTag, PairHeader(pair) + "\n" + text.value()));

@@ -3,13 +3,15 @@
 //
 // One coordinator (the process that gathers: rank 0) holds the pairs still to do, in order.
 // Each worker asks for a pair, runs it and sends back its text (RunRecordsText), which is also
-// its request for the next; runs of different length thus spread themselves. The coordinator
+// its request for the next; runs of different length thus spread themselves. A worker rank
+// holds one pair more than it runs, so that it never waits for the round trip, except near
+// the end (no more pairs left than workers), where each gets one at a time. The coordinator
 // hands every result to a sink on its own thread, in arrival order; what the sink writes
 // (sweep.h) does not depend on that order. The coordinator runs pairs on `local_jobs` threads
 // of its own as well.
 //
 // The protocol (tags below), over a Messenger (the MPI module, mpi/, or none):
-//   worker → 0: kReady (nothing), then kResult ("<cell> <run>\n<text>") or kFailed
+//   worker → 0: kReady (nothing) twice, then kResult ("<cell> <run>\n<text>") or kFailed
 //               ("<cell> <run>\n<message>") per pair
 //   0 → worker: kAssign ("<cell> <run>") or, once every pair is done, kStop
 // A worker that receives kStop returns. Messages before these (the spec) are the caller's.
