@@ -1,7 +1,6 @@
 #include "api/sweep_json.h"
 
 #include <algorithm>
-#include <regex>
 
 #include "api/json_check.h"
 #include "api/world_spec.h"
@@ -97,6 +96,22 @@ std::string LabelText(const Json& v) {
   return v.dump();
 }
 
+// Names of [a-z_] joined by dots: "learner.alpha".
+bool IsMemberPath(const std::string& p) {
+  bool name = false;  // inside a name
+  for (char c : p) {
+    if (c == '.') {
+      if (!name) return false;
+      name = false;
+    } else if ((c >= 'a' && c <= 'z') || c == '_') {
+      name = true;
+    } else {
+      return false;
+    }
+  }
+  return name;
+}
+
 bool Overlaps(const std::string& a, const std::string& b) {
   auto under = [](const std::string& x, const std::string& y) {  // x is y or lies under it
     return x.compare(0, y.size(), y) == 0 && (x.size() == y.size() || x[y.size()] == '.');
@@ -163,10 +178,9 @@ Result<SweepSpec> SweepSpecFromJson(const Json& j) {
   if (j.contains("grid")) {
     const Json& grid = j["grid"];
     if (!grid.is_object() || grid.empty()) return Bad("grid", "expected an object of axes: {\"<member path>\": [values]}", "spec");
-    static const std::regex kPath("[a-z_]+(\\.[a-z_]+)*");
     for (auto it = grid.begin(); it != grid.end(); ++it) {
       const std::string axis_path = Member("grid", it.key());
-      if (!std::regex_match(it.key(), kPath)) {
+      if (!IsMemberPath(it.key())) {
         return Bad(axis_path, "an axis is a member path such as \"learner.alpha\"", "spec");
       }
       if (!it.value().is_array() || it.value().empty() || it.value().size() > kMaxSweepAxisValues) {

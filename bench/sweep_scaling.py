@@ -4,7 +4,7 @@
 
 Usage: bench/sweep_scaling.py [--rulelab build/cli/rulelab] [--mpirun mpirun] [--repeat 3]
 
-1. A fixed sweep (2 cells × 16 runs of 80 steps, two settings: 32 pairs of ~0.3 s) on one
+1. A fixed sweep (2 cells × 16 runs of 60 steps, two settings: 32 pairs) on one
    process (--no-mpi, --jobs 1 and 2) and under `mpirun -np 1, 2, 4` (rank 0 computes one pair
    at a time besides gathering; 4 ranks oversubscribe the 2 cores).
 2. The overhead per pair: a sweep of 2000 pairs that do almost nothing (1 step of one setting),
@@ -56,7 +56,7 @@ def main():
                                      for _ in range(a.repeat))
 
         fixed = spec(tmp, "fixed", {"world": "rules:data/worlds/slippery", "settings": ["batch", "incremental"],
-                                    "runs": 16, "steps": 80, "seed": 1}, {"learner.alpha": [0.5, 1.0]})
+                                    "runs": 16, "steps": 60, "seed": 1}, {"learner.alpha": [0.5, 1.0]})
         tiny = spec(tmp, "tiny", {"world": "rules:data/worlds/slippery", "settings": ["batch"], "runs": 2000,
                                   "steps": 1, "seed": 1})
         sweep = [a.rulelab, "sweep", "--spec"]

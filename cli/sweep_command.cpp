@@ -55,6 +55,9 @@ class PairRunner {
     auto cell = std::make_shared<Cell>();
     cell->index = index;
     cell->spec = api::ToExperimentSpec(sc);
+    // One thread per pair: a sweep runs pairs side by side (threads, ranks), and a learner's
+    // starts give the same rules on any number of threads (engine/learn/multistart.h).
+    cell->spec.learner.multistart.threads = 1;
     const std::string context = "cell " + std::to_string(index) + " (" + sc.origin + ")";
     auto world = api::ParseWorldSpec(sc.world);
     if (!world.ok()) return world.error().WithContext(context);

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <climits>
+#include <cstdlib>
 #include <string>
 
 #include "mpi/module.h"
@@ -27,6 +28,11 @@ int Init(int* rank, int* size) {
   int initialized = 0;
   MPI_Initialized(&initialized);
   if (!initialized) {
+    // Every rank of a sweep that waits sleeps between polls itself (mpi/messenger.h). Open MPI
+    // oversubscribed (more ranks than cores, or --oversubscribe) instead yields the core in
+    // every poll, which under load cost ~20 ms a pair (docs/benchmarks.md); unless the user
+    // says otherwise, it does not.
+    setenv("OMPI_MCA_mpi_yield_when_idle", "0", 0);
     int provided = 0;
     if (int e = MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided); e != MPI_SUCCESS) {
       return Failed("MPI_Init_thread", e);
