@@ -158,9 +158,12 @@ Result<SweepTally> CoordinateSweep(const std::vector<SweepPair>& todo, int local
     const bool locals_done = local_alive == 0 && completed.empty();
     if (locals_done && (failure || (pending.empty() && remote_in_flight == 0))) break;
     if (!progressed) {
-      // Woken by a local result at once; otherwise the messenger is polled again within 1 ms.
+      // Woken by a local result or a thread's end at once; otherwise the messenger is polled
+      // again within 1 ms. (Not "until no thread is alive": with --jobs 0 that holds from the
+      // start, and rank 0 would spin.)
+      const int alive = local_alive;
       changed.wait_for(lock, std::chrono::milliseconds(messenger && ranks > 1 ? 1 : 100),
-                       [&]() { return !completed.empty() || local_alive == 0; });
+                       [&]() { return !completed.empty() || local_alive != alive; });
     }
   }
   for (auto& t : threads) t.join();
