@@ -218,17 +218,16 @@ rulelab_cli_test(NAME solve_needs_rules EXIT 2 STREAM stderr
 # Sweeps (issue 17, docs/sweeps.md): sweep_test.py says what each case shows. The MPI cases
 # (label `mpi`) exist when the build found MPI; Open MPI runs as root only when told to, which
 # the script does.
-foreach(case equals_experiment resume)
+function(rulelab_sweep_test case)
   add_test(NAME cli.sweep_${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${case})
-  set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120
-    ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
-endforeach()
+  set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120 ${ARGN}
+    ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPIRUN=${RULELAB_MPIEXEC};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
+endfunction()
+rulelab_sweep_test(equals_experiment)
+rulelab_sweep_test(resume)
 if(RULELAB_MPIEXEC)
-  foreach(case mpi mpi_kill)
-    add_test(NAME cli.sweep_${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${case})
-    set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120 LABELS mpi RUN_SERIAL ON
-      ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPIRUN=${RULELAB_MPIEXEC};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
-  endforeach()
+  rulelab_sweep_test(mpi LABELS mpi RUN_SERIAL ON)
+  rulelab_sweep_test(mpi_kill LABELS mpi RUN_SERIAL ON)
 endif()
 # Bad specs: the error names the member, or the cell, and nothing is written.
 rulelab_cli_test(NAME sweep_bad_alpha EXIT 2 STREAM stderr
