@@ -216,18 +216,26 @@ rulelab_cli_test(NAME solve_needs_rules EXIT 2 STREAM stderr
   ARGS solve --world rules:${PROJECT_SOURCE_DIR}/data/worlds/slippery --task tower:3)
 
 # Sweeps (issue 17, docs/sweeps.md): sweep_test.py says what each case shows. The MPI cases
-# (label `mpi`) exist when the build found MPI; Open MPI runs as root only when told to, which
-# the script does.
+# (label `mpi`; `ctest -LE mpi` skips them) exist when the build found MPI; Open MPI runs as
+# root only when told to, which the script does.
 function(rulelab_sweep_test case)
+  cmake_parse_arguments(S "MPI" "" "" ${ARGN})
   add_test(NAME cli.sweep_${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${case})
-  set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120 ${ARGN}
+  if(S_MPI)
+    set_tests_properties(cli.sweep_${case} PROPERTIES LABELS "mpi;no-sanitize" RUN_SERIAL ON)
+  endif()
+  set_tests_properties(cli.sweep_${case} PROPERTIES TIMEOUT 120
     ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPIRUN=${RULELAB_MPIEXEC};PYTHONDONTWRITEBYTECODE=1;${RULELAB_LSAN_ENVIRONMENT}")
 endfunction()
 rulelab_sweep_test(equals_experiment)
 rulelab_sweep_test(resume)
+# Not under the sanitizers: Open MPI's own allocations (in the components it dlopens and
+# closes again, so LSan sees "<unknown module>" and no suppression can name them) leak ~120 KB
+# a rank and fail every MPI run at exit. The same code runs under them without MPI (the
+# scheduler's unit tests pass ranks as threads through it).
 if(RULELAB_MPIEXEC)
-  rulelab_sweep_test(mpi LABELS mpi RUN_SERIAL ON)
-  rulelab_sweep_test(mpi_kill LABELS mpi RUN_SERIAL ON)
+  rulelab_sweep_test(mpi MPI)
+  rulelab_sweep_test(mpi_kill MPI)
 endif()
 # Bad specs: the error names the member, or the cell, and nothing is written.
 rulelab_cli_test(NAME sweep_bad_alpha EXIT 2 STREAM stderr
