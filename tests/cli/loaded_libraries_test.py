@@ -26,6 +26,10 @@ def loaded(rulelab, args, cwd):
     """The file names the dynamic loader mapped while `rulelab args` ran, and its exit code."""
     # Open MPI runs as root (CI) only when told; harmless otherwise.
     env = dict(os.environ, LD_DEBUG="files", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    if "--mpi" in args:
+        # Open MPI's own leaks would fail the Sanitize build's run at exit (tests/cli/CMakeLists.txt,
+        # the sweep cases); what is checked here is which libraries are loaded.
+        env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
     result = subprocess.run([rulelab, *args], env=env, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True)
     names = set(re.findall(r"file=(\S+)\s+\[", result.stderr))
