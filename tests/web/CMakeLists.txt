@@ -29,9 +29,12 @@ set_tests_properties(web.sessions PROPERTIES
 add_test(NAME web.long_session
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/long_session.test.mjs
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# Alone (RUN_SERIAL): its bar is a timing one (no long task over 100 ms), which another test
+# sharing the two cores would decide instead of the page.
 set_tests_properties(web.long_session PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 600
+  RUN_SERIAL TRUE
   LABELS "browser;no-sanitize")
 
 add_test(NAME web.experiments
