@@ -132,6 +132,13 @@ Result<ExperimentRequest> ExperimentRequestFromJson(const Json& j, const Experim
       if (v.is_object() && v.contains("seed")) {
         return Bad(Member(mp, "seed"), "each run's learners are seeded from the experiment's seed");
       }
+      // The settings choose each learner's mode and reduction: given here too, they would be
+      // silently replaced, so they are refused.
+      for (const char* per_setting : {"mode", "reduction"}) {
+        if (v.is_object() && v.contains(per_setting)) {
+          return Bad(Member(mp, per_setting), "each setting chooses its learners' mode and reduction; use \"settings\"");
+        }
+      }
       RULELAB_ASSIGN_OR_RETURN(r.learner, LearnerParametersFromJson(v, mp, r.learner));
     } else if (k == "held_out") {
       RULELAB_ASSIGN_OR_RETURN(r.held_out, HeldOutFromJson(v, mp, limits.max_steps));

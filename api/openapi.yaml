@@ -1117,7 +1117,11 @@ components:
         runs: {type: integer, minimum: 1, maximum: 200, default: 50}
         steps: {type: integer, minimum: 1, maximum: 1000, default: 100}
         seed: {type: integer, minimum: 0, default: 1}
-        learner: {$ref: "#/components/schemas/LearnerParameters"}
+        learner:
+          description: >-
+            The learner's parameters, but not `mode`, `reduction` or `seed`: each setting chooses
+            the mode and reduction and each run seeds its learners (given, they are refused: 400).
+          allOf: [{$ref: "#/components/schemas/LearnerParameters"}]
         held_out:
           type: object
           additionalProperties: false

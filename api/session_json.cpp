@@ -422,6 +422,9 @@ void AppendColumn(std::string& out, std::span<const HistoryPoint> points, const 
 
 }  // namespace
 
+// What session.h promises a step costs (x86-64 padding).
+static_assert(sizeof(HistoryPoint) == 64);
+
 HistoryPoint PointOf(const HistoryRecord& r) {
   HistoryPoint p;
   p.step = r.step;

@@ -145,7 +145,7 @@ inline constexpr const char* kHistoryColumns[] = {"step", "learn_ms", "step_ms",
 // "fields") naming the first unknown or repeated one.
 Result<std::vector<std::string>> HistoryColumnFields(std::string_view list);
 // The numbers of one record that the columns can show: what a session keeps of every step
-// (about 70 bytes; the records themselves only for its latest steps).
+// (64 bytes; the records themselves only for its latest steps).
 struct HistoryPoint {
   int64_t step = 0;
   double learn_seconds = 0, step_seconds = 0, score = 0;

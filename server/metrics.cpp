@@ -87,7 +87,7 @@ std::string Metrics::Exposition(size_t sessions, size_t experiments_running, siz
   gauge("rulelab_experiments_running", "gauge", "Experiments in progress.", "%zu", experiments_running);
   gauge("rulelab_event_subscribers", "gauge", "Open event streams.", "%zu", event_subscribers);
   gauge("rulelab_process_resident_bytes", "gauge", "The server's resident memory.", "%llu", ResidentBytes());
-  gauge("rulelab_heap_in_use_bytes", "gauge", "Heap memory allocated and not freed.", "%llu", HeapInUseBytes());
+  gauge("rulelab_heap_in_use_bytes", "gauge", "Heap memory allocated and not freed (glibc mallinfo2: blocks cached per thread count as in use).", "%llu", HeapInUseBytes());
   return out;
 }
 

@@ -8,7 +8,7 @@
 // Memory: a session keeps the history records of its latest `limits.cached_steps` steps; the
 // records and experiences of older steps are read back from the Store, which holds every step
 // that was published. What grows with its steps is the learner's experience set (a full
-// setting learns from all of them) and ~70 bytes a step of chart numbers (api::HistoryPoint).
+// setting learns from all of them) and 64 bytes a step of chart numbers (api::HistoryPoint).
 //
 // Persistence: every step is appended to the Store in one transaction before it is
 // published; every `snapshot_interval` steps the learner's whole state goes with it. A

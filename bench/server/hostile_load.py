@@ -4,6 +4,7 @@
   slow     N connections that send an unfinished head (one header line every 2 s) and M open
            event streams, then 100 health probes: p50/p99 latency and the server's RSS.
   cycles   K create/step/delete cycles of a rules-world session: RSS before, after, growth.
+  compression  GET .../history of an N-step session with Accept-Encoding br, gzip, identity.
 
   python3 bench/server/hostile_load.py --rulelab build/cli/rulelab slow --slow 500 --streams 200
   python3 bench/server/hostile_load.py --rulelab build/cli/rulelab cycles --cycles 10000
@@ -124,6 +125,46 @@ def cycles(args):
         proc.wait()
 
 
+def compression(args):
+    """Item 11: GET .../history of an N-step session, as a browser asks (br), as curl -compressed
+    asks (gzip) and uncompressed: wall time and bytes on the wire, median of 5."""
+    world = os.path.join(ROOT, "data", "worlds", "slippery")
+    tmp = tempfile.mkdtemp(prefix="rulelab-bench-")
+    out = os.path.join(tmp, "steps.dat")
+    subprocess.run([args.rulelab, "simulate", "--symbols", os.path.join(world, "symbols.dat"), "--rules",
+                    os.path.join(world, "rules.dat"), "--state", os.path.join(world, "state3.dat"), "--steps",
+                    str(args.steps), "--noise", "none", "--episode-length", "3", "--seed", "7", "--out", out], check=True)
+    proc, port = start(args.rulelab, [])
+    try:
+        with open(os.path.join(world, "symbols.dat")) as f:
+            symbols = f.read()
+        with open(out) as f:
+            experiences = f.read()
+        _, body = call(port, "POST", "/api/v1/sessions", {"world": {"kind": "data", "symbols": symbols, "experiences": experiences}})
+        sid = json.loads(body)["id"]
+        for done in range(0, args.steps, 10000):
+            _, body = call(port, "POST", f"/api/v1/sessions/{sid}/steps", {"count": min(10000, args.steps - done)})
+            job = json.loads(body)["job"]["id"]
+            while json.loads(call(port, "GET", f"/api/v1/jobs/{job}")[1])["job"]["state"] in ("queued", "running"):
+                time.sleep(0.2)
+        for encoding in ("br", "gzip", "identity"):
+            times, size = [], 0
+            for _ in range(5):
+                c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+                t0 = time.time()
+                c.request("GET", f"/api/v1/sessions/{sid}/history", headers={"Accept-Encoding": encoding})
+                r = c.getresponse()
+                size = len(r.read())
+                times.append(time.time() - t0)
+                c.close()
+            times.sort()
+            print(f"steps={args.steps} Accept-Encoding: {encoding}: {1e3 * times[2]:.0f} ms (median of 5), "
+                  f"{size / 1e6:.2f} MB sent, Content-Encoding: {r.getheader('Content-Encoding') or 'none'}")
+    finally:
+        proc.terminate()
+        proc.wait()
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--rulelab", default=os.path.join(ROOT, "build", "cli", "rulelab"))
@@ -135,8 +176,10 @@ def main():
     c.add_argument("--cycles", type=int, default=10000)
     c.add_argument("--warmup", type=int, default=200)
     c.add_argument("--every", type=int, default=0, help="print RSS and heap every this many cycles")
+    z = sub.add_parser("compression")
+    z.add_argument("--steps", type=int, default=10000)
     args = p.parse_args()
-    slow(args) if args.mode == "slow" else cycles(args)
+    {"slow": slow, "cycles": cycles, "compression": compression}[args.mode](args)
 
 
 if __name__ == "__main__":

@@ -279,6 +279,13 @@ class LimitTest(unittest.TestCase):
             self.assertIn("body", body["error"]["message"])
             _, body = server.json("POST", "/api/v1/experiments", {"learner": {"mode": "sideways"}}, expect=400)
             self.assertEqual(body["error"]["field"], "learner.mode")
+            # A valid mode too: the settings choose it, so it would be silently replaced.
+            for member, value in (("mode", "batch"), ("reduction", "none")):
+                _, body = server.json("POST", "/api/v1/experiments",
+                                      {"world": {"kind": "rules", "name": "slippery"}, "learner": {member: value}}, expect=400)
+                self.assertEqual(body["error"]["field"], f"learner.{member}")
+                self.assertIn("settings", body["error"]["message"])
+            self.assertEqual(server.json("GET", "/api/v1/experiments", expect=200)[1]["experiments"], [])
         finally:
             server.stop()
 

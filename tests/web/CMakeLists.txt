@@ -52,3 +52,12 @@ set_tests_properties(web.rules PROPERTIES
   ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts;${RULELAB_LSAN_ENVIRONMENT}"
   TIMEOUT 300
   LABELS browser)
+
+# Issue 13: a server with --token; the page asks for it once and keeps it for the tab.
+add_test(NAME web.token
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/token.test.mjs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(web.token PROPERTIES
+  ENVIRONMENT "RULELAB=$<TARGET_FILE:rulelab>;RULELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts;${RULELAB_LSAN_ENVIRONMENT}"
+  TIMEOUT 300
+  LABELS browser)

@@ -25,6 +25,7 @@ function askForToken() {
 }
 
 async function request(method, path, body, retried = false) {
+  const used = token();
   const init = { method, headers: authHeaders() };
   if (body !== undefined) {
     init.headers['Content-Type'] = 'application/json';
@@ -38,7 +39,9 @@ async function request(method, path, body, retried = false) {
   } catch (e) {
     throw new ApiError(0, 'unreachable', 'The server cannot be reached.', null);
   }
-  if (res.status === 401 && !retried && askForToken()) return request(method, path, body, true);
+  // Requests made together all fail at first: the first to come back asks, the others retry
+  // with what it was given.
+  if (res.status === 401 && !retried && (token() !== used || askForToken())) return request(method, path, body, true);
   const type = res.headers.get('Content-Type') || '';
   if (!res.ok) {
     if (type.startsWith('application/json')) {
