@@ -19,11 +19,13 @@ case "$mode" in
     ;;
   --sanitize)
     # The benchmarks and the layers' link checks prove nothing more under the sanitizers: not built.
+    # The browser tests drive the page, which no sanitizer instruments; the server they talk to
+    # is the one the API tests run under the sanitizers: they run in the Release build only.
     cmake -S "$root" -B "$root/build-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
       -DRULELAB_BUILD_BENCHMARKS=OFF -DRULELAB_CHECK_LAYERS=OFF >/dev/null
     "$root/tools/build.sh" Sanitize "$root/build-sanitize"
     (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      ctest --output-on-failure -j "$jobs" -LE no-sanitize)
+      ctest --output-on-failure -j "$jobs" -LE 'no-sanitize|browser')
     ;;
   --fuzz)
     "$root/tests/fuzz/run.sh"
