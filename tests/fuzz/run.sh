@@ -24,7 +24,8 @@ fi
 
 if [[ ! -f $build/build.ninja ]]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DRULELAB_BUILD_FUZZERS=ON \
-    -DRULELAB_BUILD_TESTS=OFF -DRULELAB_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    -DRULELAB_BUILD_TESTS=OFF -DRULELAB_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_FLAGS=-gline-tables-only
 fi
 ninja -C "$build" "${targets[@]}"
 
