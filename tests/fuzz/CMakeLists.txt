@@ -2,7 +2,7 @@
 # directory when RULELAB_BUILD_FUZZERS=ON, after engine/ and api/:
 #
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DRULELAB_BUILD_FUZZERS=ON \
-#       -DRULELAB_BUILD_TESTS=OFF -DRULELAB_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+#       -DRULELAB_BUILD_TESTS=OFF -DRULELAB_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-gline-tables-only
 #   tests/fuzz/run.sh 60        # builds if needed, runs every target for 60 s
 #
 # The targets link the ordinary engine and api libraries; in this build those libraries are
